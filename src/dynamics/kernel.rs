@@ -57,65 +57,108 @@ struct Running {
     min: (f64, usize),
 }
 
-impl Running {
-    const START: Running = Running {
-        max: (f64::NEG_INFINITY, 0),
-        min: (f64::INFINITY, 0),
-    };
-
-    #[inline(always)]
-    fn update(&mut self, v: f64, i: usize) {
-        if v > self.max.0 {
-            self.max = (v, i);
-        }
-        if v < self.min.0 {
-            self.min = (v, i);
-        }
-    }
+/// A break of the exact static value of static-type row `row` as a point force passes a break
+/// of its influence line: from head position `at` on, the value holds `step` + `slope` x (s -
+/// at) more (see [`correction_table`]).
+#[derive(Debug, Clone, Copy)]
+struct JumpEvent {
+    at: f64,
+    row: usize,
+    step: f64,
+    slope: f64,
 }
-
-/// The correction rows below and above the head and the interpolation weight (`None` without
-/// the static correction).
-type CorrectionRows<'a> = Option<(&'a [f64], &'a [f64], f64)>;
 
 /// History buffers of the rows, `[row][step]` (static-type rows first, then acceleration rows).
 type Record<'a> = Option<&'a mut [Vec<f64>]>;
 
-/// Finishes step i: sums the lanes of each row, adds the static correction of the static-type
-/// rows (interpolated between the table rows `corr` = (row below, row above, weight) when
-/// given) and the exact jump part `jumps`, updates the running extremes, records the history
-/// when asked, and clears the sums.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn settle(
-    i: usize,
-    corr: CorrectionRows<'_>,
-    jumps: &[f64],
-    d_sum: &mut [Lane],
-    a_sum: &mut [Lane],
-    run_d: &mut [Running],
-    run_a: &mut [Running],
-    record: &mut Record<'_>,
-) {
-    let nd = d_sum.len();
-    for (r, (ds, rd)) in d_sum.iter_mut().zip(run_d.iter_mut()).enumerate() {
-        let mut v = (ds[0] + ds[1]) + (ds[2] + ds[3]);
-        if let Some((c0, c1, frac)) = corr {
-            v += c0[r] + frac * (c1[r] - c0[r]) + jumps[r];
+/// The running extremes of every row, one array per field so the update of a step is a
+/// branch-free pass over the rows.
+struct Extrema {
+    max: Vec<f64>,
+    max_at: Vec<usize>,
+    min: Vec<f64>,
+    min_at: Vec<usize>,
+}
+
+impl Extrema {
+    fn new(rows: usize) -> Self {
+        Extrema {
+            max: vec![f64::NEG_INFINITY; rows],
+            max_at: vec![0; rows],
+            min: vec![f64::INFINITY; rows],
+            min_at: vec![0; rows],
         }
-        rd.update(v, i);
-        if let Some(h) = record {
-            h[r][i] = v;
-        }
-        *ds = [0.0; LANES];
     }
-    for (r, (as_, ra)) in a_sum.iter_mut().zip(run_a.iter_mut()).enumerate() {
-        let a = (as_[0] + as_[1]) + (as_[2] + as_[3]);
-        ra.update(a, i);
-        if let Some(h) = record {
-            h[nd + r][i] = a;
+
+    /// Takes the values of step i: a value replaces the extreme it strictly exceeds, so a tie
+    /// keeps the first step.
+    #[inline(always)]
+    fn update(&mut self, i: usize, values: &[f64]) {
+        let n = values.len();
+        let (max, max_at) = (&mut self.max[..n], &mut self.max_at[..n]);
+        let (min, min_at) = (&mut self.min[..n], &mut self.min_at[..n]);
+        for r in 0..n {
+            let v = values[r];
+            let up = v > max[r];
+            max[r] = if up { v } else { max[r] };
+            max_at[r] = if up { i } else { max_at[r] };
+            let down = v < min[r];
+            min[r] = if down { v } else { min[r] };
+            min_at[r] = if down { i } else { min_at[r] };
         }
-        *as_ = [0.0; LANES];
+    }
+
+    fn into_running(self) -> Vec<Running> {
+        (0..self.max.len())
+            .map(|r| Running {
+                max: (self.max[r], self.max_at[r]),
+                min: (self.min[r], self.min_at[r]),
+            })
+            .collect()
+    }
+}
+
+/// The modal sums of rows `coef` (`coef[r * nb + b]`: lane block b of row r) on the modal
+/// vector `x` (lane blocks) into `out[r]`: per lane the blocks in order, then the lanes
+/// pairwise.
+#[inline(always)]
+fn modal_sums<const NB: usize>(nb: usize, coef: &[Lane], x: &[Lane], out: &mut [f64]) {
+    let nb = if NB > 0 { NB } else { nb };
+    let x = &x[..nb];
+    for (o, c) in out.iter_mut().zip(coef.chunks_exact(nb)) {
+        let mut s = mul(c[0], x[0]);
+        for b in 1..nb {
+            s = add(s, mul(c[b], x[b]));
+        }
+        *o = (s[0] + s[1]) + (s[2] + s[3]);
+    }
+}
+
+/// The jump part of the static-type rows at a step: (head position s, per row the steps
+/// passed, the slopes of the ramps passed, their offsets).
+type Jumps<'a> = Option<(f64, &'a [f64], &'a [f64], &'a [f64])>;
+
+/// Adds to the static-type rows' modal sums `values` the static correction interpolated
+/// between the correction rows `c0` and `c1` with weight `frac` and, when `jumps` = (head
+/// position s, steps passed, slopes passed, offsets passed) is given, the exact jump part
+/// step + (slope s - offset) of every row.
+#[inline(always)]
+fn add_correction(values: &mut [f64], c0: &[f64], c1: &[f64], frac: f64, jumps: Jumps<'_>) {
+    let n = values.len();
+    let (c0, c1) = (&c0[..n], &c1[..n]);
+    match jumps {
+        Some((s, step, slope, offset)) => {
+            let (step, slope, offset) = (&step[..n], &slope[..n], &offset[..n]);
+            for r in 0..n {
+                values[r] +=
+                    c0[r] + frac * (c1[r] - c0[r]) + (step[r] + (slope[r] * s - offset[r]));
+            }
+        }
+        None => {
+            for r in 0..n {
+                values[r] += c0[r] + frac * (c1[r] - c0[r]) + 0.0;
+            }
+        }
     }
 }
 
@@ -127,11 +170,10 @@ pub(crate) struct Prepared {
     /// Output indices of the static-type rows (an output may have two, see the module
     /// comment), then of the acceleration rows.
     static_rows: Vec<usize>,
-    /// Per static-type row, the breaks of its exact static value as point forces pass a break
-    /// of its influence line: (head position, change of value, change of slope per m of
-    /// head travel), ascending (see [`correction_table`]); applied only with the static
-    /// correction.
-    jump_events: Vec<Vec<(f64, f64, f64)>>,
+    /// The breaks of the static-type rows' exact static values as point forces pass a break
+    /// of a row's influence line, every row's in one list by ascending head position (see
+    /// [`correction_table`]); applied only with the static correction.
+    jump_events: Vec<JumpEvent>,
     acceleration_rows: Vec<usize>,
     /// Modal rows in lane blocks: `static_coef[r * blocks + b]` (c_n of static-type row r),
     /// `acceleration_coef[r * blocks + b]` (phi_n of acceleration row r).
@@ -146,11 +188,6 @@ pub(crate) struct Prepared {
     beam_length: f64,
     /// Shortest span, m: the passage rule resolves a load crossing it.
     shortest_span: f64,
-    /// The slowest speed the tables serve, m/s (the load rows are no farther apart than the
-    /// head travels in one step at it).
-    slowest: f64,
-    /// The finest table level the memory bound allows (see [`table_level`]).
-    level_cap: u32,
     train_length: f64,
     f1: f64,
     f_max: f64,
@@ -230,20 +267,7 @@ fn time_step(options: &SolverOptions, f_max: f64, shortest_span: f64, speed: f64
     })
 }
 
-/// Finest table level: the load rows are `coarse` / 2^level apart.
-const MAX_LEVEL: u32 = 24;
-
-/// The table level a step of `travel` (m of head travel) reads: the smallest j <= `cap` with
-/// `coarse` / 2^j <= `travel`, so that no step spans more than two rows.
-fn table_level(coarse: f64, travel: f64, cap: u32) -> u32 {
-    let mut j = 0;
-    while j < cap && coarse / (1u64 << j) as f64 > travel {
-        j += 1;
-    }
-    j
-}
-
-/// Prepares the passages of `train` at speeds no slower than `slowest` (m/s).
+/// Prepares the passages of `train` at any speed.
 pub(crate) fn prepare(
     beam: &Beam,
     modes: &Modes,
@@ -251,7 +275,6 @@ pub(crate) fn prepare(
     train: &LoadTrain,
     outputs: &[Output],
     options: &SolverOptions,
-    slowest: f64,
 ) -> Result<Prepared, AnalysisError> {
     beam.validate()?;
     let count = modes.len();
@@ -343,18 +366,15 @@ pub(crate) fn prepare(
         .iter()
         .map(|s| s.length)
         .fold(f64::INFINITY, f64::min);
-    if !(slowest.is_finite() && slowest > 0.0) {
-        return Err(AnalysisError::InvalidSpeed { speed: slowest });
-    }
-    // The static correction's rows: the given spacing, or the half-wavelength pi / k of the
-    // highest mode in the most flexible span / 200. The modal load's rows halve that spacing
-    // (level j: 2^j rows per correction row) until they are no farther apart than the head
-    // travels in one step ([`table_level`]). The table is built at the level of the slowest
-    // speed; each speed reads the rows of its own level (every 2^(J - j)-th row: the same
-    // positions, bit for bit, since halving is exact), so a speed's result does not depend on
-    // the other speeds of a sweep.
-    let (coarse, refine) = match options.load_table_spacing {
-        Some(ds) => (ds, false),
+    // The rows of both tables: the given spacing, or the half-wavelength pi / k of the
+    // highest mode in the most flexible span / 200 (at most the beam length / 200), whatever
+    // the speed. Linear interpolation between rows h apart errs by about (pi h / half)² / 8 of
+    // a mode's load, 3e-5 for the highest mode; the kinks where forces enter and leave, which
+    // interpolation would smear, are added exactly (see [`LoadTable`]). Finer rows tied to the
+    // step at low speed changed peak accelerations by less than 0.05 % (the load-sampling
+    // validation) for many times the memory and the work.
+    let spacing = match options.load_table_spacing {
+        Some(ds) => ds,
         None => {
             let w = omegas[count - 1];
             let half = beam
@@ -362,48 +382,32 @@ pub(crate) fn prepare(
                 .iter()
                 .map(|s| std::f64::consts::PI / (w * w * s.mass / s.ei).sqrt().sqrt())
                 .fold(f64::INFINITY, f64::min);
-            ((half / 200.0).min(len / 200.0), true)
+            (half / 200.0).min(len / 200.0)
         }
     };
     // Bound the memory of the load table (lane blocks of 4 modes, 8 B each) and the
-    // correction table (one value per static-type row) before building either: refused when
-    // even the correction's spacing does not fit; the finest level is capped by the bound.
+    // correction table (one value per static-type row) before building either.
     let end = len + train.length();
-    let coarse_rows = (end / coarse).ceil() as usize;
+    let rows = (end / spacing).ceil() as usize;
     let per_load_row = count.div_ceil(LANES) * LANES;
     let per_correction_row = if options.static_correction {
         static_rows.len()
     } else {
         0
     };
-    let bytes_for = |level: u32| {
-        coarse_rows
-            .saturating_mul(1 << level)
-            .saturating_add(3)
-            .saturating_mul(per_load_row)
-            .saturating_add(
-                coarse_rows
-                    .saturating_add(3)
-                    .saturating_mul(per_correction_row),
-            )
-            .saturating_mul(8)
-    };
-    let bytes = bytes_for(0);
+    let bytes = rows
+        .saturating_add(3)
+        .saturating_mul(per_load_row.saturating_add(per_correction_row))
+        .saturating_mul(8);
     if bytes > options.max_table_bytes {
         return Err(AnalysisError::LoadTableTooLarge {
-            rows: coarse_rows,
+            rows,
             modes: count,
-            spacing: coarse,
+            spacing,
             bytes,
             limit: options.max_table_bytes,
         });
     }
-    let mut level_cap = 0;
-    while refine && level_cap < MAX_LEVEL && bytes_for(level_cap + 1) <= options.max_table_bytes {
-        level_cap += 1;
-    }
-    let travel = slowest * time_step(options, f_max, shortest_span, slowest);
-    let level = table_level(coarse, travel, level_cap);
     check_crawl(beam, train)?;
     let mut statics: Vec<Option<StaticExtremes>> = vec![None; outputs.len()];
     for (&k, line) in static_rows.iter().zip(&lines) {
@@ -429,7 +433,21 @@ pub(crate) fn prepare(
             events.sort_by(|a, b| a.0.total_cmp(&b.0));
             events
         })
+        .collect::<Vec<_>>();
+    // One list for all rows (stable: each row's events keep their order).
+    let mut jump_events: Vec<JumpEvent> = jump_events
+        .iter()
+        .enumerate()
+        .flat_map(|(row, events)| {
+            events.iter().map(move |&(at, step, slope)| JumpEvent {
+                at,
+                row,
+                step,
+                slope,
+            })
+        })
         .collect();
+    jump_events.sort_by(|a, b| a.at.total_cmp(&b.at));
     let mut static_coef = Vec::new();
     for (&k, &side) in static_rows.iter().zip(&sides) {
         let values = modal_row(beam, modes, outputs[k].quantity, outputs[k].x, side);
@@ -445,7 +463,7 @@ pub(crate) fn prepare(
             Side::Both,
         )));
     }
-    let table = LoadTable::new(modes, count, train, coarse, 1 << level);
+    let table = LoadTable::new(modes, count, train, spacing);
     let correction = if options.static_correction {
         correction_table(&table, &lines, &breaks, train, len)
     } else {
@@ -465,8 +483,6 @@ pub(crate) fn prepare(
         correction,
         beam_length: len,
         shortest_span,
-        slowest,
-        level_cap,
         train_length: train.length(),
         f1: modes.frequencies_hz[0],
         f_max,
@@ -541,11 +557,9 @@ impl Prepared {
                     "time step dt = min(1 / ({} x f_max), l_min / ({} x v)) with f_max = {:.4} Hz \
                      (mode {}) and l_min = {:.3} m the shortest span: dt = {:.6} s up to {:.1} \
                      km/h, shorter above so that a load crossing any span takes at least {} \
-                     steps; static corrections tabulated every {:.4} m of head position and modal \
-                     loads at that spacing halved until no more than the head's travel in one \
-                     step (down to {:.5} m, at {:.1} km/h), both interpolated linearly, the \
-                     kinks of the modal loads where forces enter and leave added exactly; \
-                     {record}",
+                     steps; modal loads and static corrections tabulated every {:.4} m of head \
+                     position at every speed and interpolated linearly, the kinks of the modal \
+                     loads where forces enter and leave added exactly; {record}",
                     options.samples_per_period,
                     options.min_steps_per_passage,
                     self.f_max,
@@ -554,9 +568,7 @@ impl Prepared {
                     by_modes,
                     v_switch * 3.6,
                     options.min_steps_per_passage,
-                    self.table.coarse,
                     self.table.spacing,
-                    self.slowest * 3.6,
                 )
             }
         }
@@ -661,34 +673,24 @@ impl Prepared {
         record: Record<'_>,
         head0: f64,
     ) -> Vec<Running> {
-        // Compile-time block and row counts let the compiler unroll the mode loop and keep the
-        // row sums in registers for the usual cases (up to 24 modes, up to 4 points with a
-        // deflection and an acceleration each); 0 is the general case.
-        macro_rules! by_rows {
-            ($nb:literal) => {
-                match (self.static_rows.len(), self.acceleration_rows.len()) {
-                    (1, 1) => self.run_blocks::<$nb, 1>(speed, dt, steps, record, head0),
-                    (2, 2) => self.run_blocks::<$nb, 2>(speed, dt, steps, record, head0),
-                    (3, 3) => self.run_blocks::<$nb, 3>(speed, dt, steps, record, head0),
-                    (4, 4) => self.run_blocks::<$nb, 4>(speed, dt, steps, record, head0),
-                    _ => self.run_blocks::<$nb, 0>(speed, dt, steps, record, head0),
-                }
-            };
-        }
+        // A compile-time block count lets the compiler unroll the mode loops for the usual
+        // cases (up to 24 modes); 0 is the general case.
         match self.table.blocks {
-            1 => by_rows!(1),
-            2 => by_rows!(2),
-            3 => by_rows!(3),
-            4 => by_rows!(4),
-            5 => by_rows!(5),
-            6 => by_rows!(6),
-            _ => self.run_blocks::<0, 0>(speed, dt, steps, record, head0),
+            1 => self.run_blocks::<1>(speed, dt, steps, record, head0),
+            2 => self.run_blocks::<2>(speed, dt, steps, record, head0),
+            3 => self.run_blocks::<3>(speed, dt, steps, record, head0),
+            4 => self.run_blocks::<4>(speed, dt, steps, record, head0),
+            5 => self.run_blocks::<5>(speed, dt, steps, record, head0),
+            6 => self.run_blocks::<6>(speed, dt, steps, record, head0),
+            _ => self.run_blocks::<0>(speed, dt, steps, record, head0),
         }
     }
 
-    /// The step loop with `NB` lane blocks of modes and `NR` static-type and `NR` acceleration
-    /// rows (0: read at run time).
-    fn run_blocks<const NB: usize, const NR: usize>(
+    /// The step loop with `NB` lane blocks of modes (0: read at run time). Per step: the
+    /// modal load from the table, every block advanced, then each kind of row evaluated in
+    /// one pass over its rows (modal sums, the static correction with the exact jumps, the
+    /// running extremes).
+    fn run_blocks<const NB: usize>(
         &self,
         speed: f64,
         dt: f64,
@@ -697,12 +699,8 @@ impl Prepared {
         head0: f64,
     ) -> Vec<Running> {
         let nb = if NB > 0 { NB } else { self.table.blocks };
-        let nd = if NR > 0 { NR } else { self.static_rows.len() };
-        let na = if NR > 0 {
-            NR
-        } else {
-            self.acceleration_rows.len()
-        };
+        let nd = self.static_rows.len();
+        let na = self.acceleration_rows.len();
         let coef: Vec<StepCoefficients> = self
             .omegas
             .iter()
@@ -750,53 +748,30 @@ impl Prepared {
             nb
         ];
         let table = &self.table;
-        // This speed's level of the table: rows `stride` apart, `spacing` m apart.
-        let levels = self.table.every.trailing_zeros();
-        let level = table_level(table.coarse, speed * dt, self.level_cap.min(levels));
-        let stride = 1usize << (levels - level);
-        let level_rows = (table.coarse_rows - 1) * (1usize << level) + 1;
-        let inv_ds = 1.0 / (table.coarse / (1u64 << level) as f64);
-        // Rows below and above head position s and the interpolation weight (the zero row past
-        // the end).
-        let locate = |s: f64| -> (usize, usize, f64) {
+        let inv_ds = 1.0 / table.spacing;
+        // The row below head position s and the interpolation weight, in both tables (the
+        // zero rows past the end).
+        let locate = |s: f64| -> (usize, f64) {
             let u = s * inv_ds;
-            if u >= 0.0 && (u as usize) + 1 < level_rows {
+            if u >= 0.0 && (u as usize) + 1 < table.rows {
                 let k = u as usize;
-                (k * stride, (k + 1) * stride, u - k as f64)
+                (k, u - k as f64)
             } else {
-                (table.rows, table.rows, 0.0)
+                (table.rows, 0.0)
             }
         };
-        let rows_at = |(k0, k1, frac): (usize, usize, f64)| -> (&[Lane], &[Lane], Lane) {
+        let load_rows = |k: usize| -> (&[Lane], &[Lane]) {
             (
-                &table.values[k0 * nb..(k0 + 1) * nb],
-                &table.values[k1 * nb..(k1 + 1) * nb],
-                [frac; LANES],
+                &table.values[k * nb..(k + 1) * nb],
+                &table.values[(k + 1) * nb..(k + 2) * nb],
             )
         };
         let correction = &self.correction[..];
-        let inv_dc = 1.0 / table.coarse;
-        // Row of the correction table below head position s and the weight (zero rows past
-        // the end); `None` without the static correction.
-        let corr_at = |s: f64| -> (usize, CorrectionRows<'_>) {
-            let u = s * inv_dc;
-            let (j, frac) = if u >= 0.0 && (u as usize) + 1 < table.coarse_rows {
-                (u as usize, u - (u as usize) as f64)
-            } else {
-                (table.coarse_rows, 0.0)
-            };
-            if correction.is_empty() {
-                (j, None)
-            } else {
-                (
-                    j,
-                    Some((
-                        &correction[j * nd..(j + 1) * nd],
-                        &correction[(j + 1) * nd..(j + 2) * nd],
-                        frac,
-                    )),
-                )
-            }
+        let correction_rows = |k: usize| -> (&[f64], &[f64]) {
+            (
+                &correction[k * nd..(k + 1) * nd],
+                &correction[(k + 1) * nd..(k + 2) * nd],
+            )
         };
         // The kinks' ramps of the modal load (see [`LoadTable`]), advanced with the head
         // position: per block the slopes passed and their offsets, ramp = slope s - offset.
@@ -804,8 +779,7 @@ impl Prepared {
         let mut kink_cursor = 0;
         let mut ramp_slope = vec![zero; nb];
         let mut ramp_offset = vec![zero; nb];
-        let mut ramp = vec![zero; nb];
-        let mut ramps = |s: f64, past: bool, ramp: &mut [Lane]| {
+        let mut pass_kinks = |s: f64, ramp_slope: &mut [Lane], ramp_offset: &mut [Lane]| {
             while kink_cursor < kinks.len() && kinks[kink_cursor].0 <= s {
                 let (at, slopes) = &kinks[kink_cursor];
                 for b in 0..nb {
@@ -814,106 +788,83 @@ impl Prepared {
                 }
                 kink_cursor += 1;
             }
+        };
+        // The exact jump part of the static-type rows (with the static correction only),
+        // advanced with the head position: per row the steps passed, the slopes of the ramps
+        // passed and their offsets.
+        let events: &[JumpEvent] = if corrected { &self.jump_events } else { &[] };
+        let mut event_cursor = 0;
+        let mut jump_step = vec![0.0; nd];
+        let mut jump_slope = vec![0.0; nd];
+        let mut jump_offset = vec![0.0; nd];
+        let mut pass_events = |s: f64, step: &mut [f64], slope: &mut [f64], offset: &mut [f64]| {
+            while event_cursor < events.len() && events[event_cursor].at <= s {
+                let e = events[event_cursor];
+                step[e.row] += e.step;
+                slope[e.row] += e.slope;
+                offset[e.row] += e.slope * e.at;
+                event_cursor += 1;
+            }
+        };
+        let mut extrema = Extrema::new(nd + na);
+        let (dc, ac) = (&self.static_coef[..], &self.acceleration_coef[..]);
+        // This step's values of every row (static-type rows first) and the modal vectors the
+        // rows read: q_n - P_n / omega_n² and the modal accelerations.
+        let mut values = vec![0.0; nd + na];
+        let mut zs = vec![zero; nb];
+        let mut accs = vec![zero; nb];
+        // At rest at t = 0 the modal acceleration is the modal force.
+        let (k, frac) = locate(head0);
+        pass_kinks(head0, &mut ramp_slope, &mut ramp_offset);
+        let (r0, r1) = load_rows(k);
+        for b in 0..nb {
+            let ramp = if k == table.rows {
+                zero
+            } else {
+                sub(mul(ramp_slope[b], [head0; LANES]), ramp_offset[b])
+            };
+            let a = r0[b];
+            let p = add(add(a, mul([frac; LANES], sub(r1[b], a))), ramp);
+            state[b].p0 = p;
+            accs[b] = p;
+            zs[b] = sub(zero, mul(blocks[b].inv_k, p));
+        }
+        pass_events(head0, &mut jump_step, &mut jump_slope, &mut jump_offset);
+        {
+            let (vd, va) = values.split_at_mut(nd);
+            modal_sums::<NB>(nb, dc, &zs, vd);
+            modal_sums::<NB>(nb, ac, &accs, va);
+            if corrected {
+                // The correction rows at head position 0 with the jumps at the head.
+                let (c0, c1) = correction_rows(0);
+                let jumps = Some((head0, &jump_step[..], &jump_slope[..], &jump_offset[..]));
+                add_correction(vd, c0, c1, 0.0, jumps);
+            }
+        }
+        extrema.update(0, &values);
+        if let Some(h) = &mut record {
+            for (row, &v) in h.iter_mut().zip(&values) {
+                row[0] = v;
+            }
+        }
+        for i in 1..=steps {
+            let s = head0 + speed * (i as f64 * dt);
+            let (k, frac) = locate(s);
+            let past = k == table.rows;
+            pass_kinks(s, &mut ramp_slope, &mut ramp_offset);
+            pass_events(s, &mut jump_step, &mut jump_slope, &mut jump_offset);
+            let (r0, r1) = load_rows(k);
+            let w = [frac; LANES];
             for b in 0..nb {
-                ramp[b] = if past {
+                let c = &blocks[b];
+                let st = &mut state[b];
+                let ramp = if past {
                     zero
                 } else {
                     sub(mul(ramp_slope[b], [s; LANES]), ramp_offset[b])
                 };
-            }
-        };
-        let located = locate(head0);
-        ramps(head0, located.0 == table.rows, &mut ramp);
-        let (r0, r1, frac) = rows_at(located);
-        for (((st, a), b), r) in state.iter_mut().zip(r0).zip(r1).zip(&ramp) {
-            st.p0 = add(add(*a, mul(frac, sub(*b, *a))), *r);
-        }
-        // The exact jump part of each static-type row, advanced with the head position.
-        let events = &self.jump_events;
-        let jump_rows: Vec<usize> = if correction.is_empty() {
-            Vec::new()
-        } else {
-            (0..nd).filter(|&r| !events[r].is_empty()).collect()
-        };
-        let mut cursor = vec![0usize; nd];
-        let mut jump_sum = vec![0.0; nd];
-        // Per row: the steps passed, the slope of the ramps passed, and the ramps' offsets.
-        let mut passed = vec![[0.0; 3]; nd];
-        let mut advance = |s: f64, jump_sum: &mut [f64]| {
-            for &r in &jump_rows {
-                let ev = &events[r];
-                let c = &mut cursor[r];
-                let acc = &mut passed[r];
-                while *c < ev.len() && ev[*c].0 <= s {
-                    let (at, step, slope) = ev[*c];
-                    acc[0] += step;
-                    acc[1] += slope;
-                    acc[2] += slope * at;
-                    *c += 1;
-                }
-                jump_sum[r] = acc[0] + (acc[1] * s - acc[2]);
-            }
-        };
-        advance(head0, &mut jump_sum);
-        let mut run_d = vec![Running::START; nd];
-        let mut run_a = vec![Running::START; na];
-        let (dc, ac) = (&self.static_coef, &self.acceleration_coef);
-        // Row sums on the stack for up to 4 rows of each kind, on the heap beyond.
-        let (mut d_buf, mut a_buf) = ([zero; 4], [zero; 4]);
-        let (mut d_vec, mut a_vec) = (Vec::new(), Vec::new());
-        let (d_sum, a_sum): (&mut [Lane], &mut [Lane]) = if NR > 0 && NR <= 4 {
-            (&mut d_buf[..nd], &mut a_buf[..na])
-        } else {
-            d_vec.resize(nd, zero);
-            a_vec.resize(na, zero);
-            (&mut d_vec[..], &mut a_vec[..])
-        };
-        // At rest at t = 0 the modal acceleration is the modal force.
-        for (b, st) in state.iter().enumerate() {
-            for (r, a) in a_sum.iter_mut().enumerate() {
-                *a = add(*a, mul(ac[r * nb + b], st.p0));
-            }
-            let z = sub(zero, mul(blocks[b].inv_k, st.p0));
-            for (r, d) in d_sum.iter_mut().enumerate() {
-                *d = add(*d, mul(dc[r * nb + b], z));
-            }
-        }
-        let (_, corr0) = corr_at(0.0);
-        settle(
-            0,
-            corr0,
-            &jump_sum,
-            d_sum,
-            a_sum,
-            &mut run_d,
-            &mut run_a,
-            &mut record,
-        );
-        // Past the table the train has left: the correction rows and the jump part are zero.
-        let no_jumps = vec![0.0; nd];
-        for i in 1..=steps {
-            let s = head0 + speed * (i as f64 * dt);
-            let located = locate(s);
-            let (j, corr) = corr_at(s);
-            advance(s, &mut jump_sum);
-            let jumps = if j < table.coarse_rows {
-                &jump_sum[..]
-            } else {
-                &no_jumps[..]
-            };
-            ramps(s, located.0 == table.rows, &mut ramp);
-            let (r0, r1, frac) = rows_at(located);
-            let state = &mut state[..nb];
-            let (r0, r1, ramp) = (&r0[..nb], &r1[..nb], &ramp[..nb]);
-            for (b, ((((st, c), a), z), r)) in state
-                .iter_mut()
-                .zip(&blocks[..nb])
-                .zip(r0)
-                .zip(r1)
-                .zip(ramp)
-                .enumerate()
-            {
-                let p = add(add(*a, mul(frac, sub(*z, *a))), *r);
+                let a = r0[b];
+                let p = add(add(a, mul(w, sub(r1[b], a))), ramp);
                 let q = add(
                     add(mul(c.a00, st.q), mul(c.a01, st.v)),
                     add(mul(c.b00, st.p0), mul(c.b01, p)),
@@ -923,32 +874,115 @@ impl Prepared {
                     add(mul(c.b10, st.p0), mul(c.b11, p)),
                 );
                 // Modal acceleration from the equation of motion.
-                let acc = sub(sub(p, mul(c.cd, v)), mul(c.ck, q));
+                accs[b] = sub(sub(p, mul(c.cd, v)), mul(c.ck, q));
+                zs[b] = sub(q, mul(c.inv_k, p));
                 st.q = q;
                 st.v = v;
                 st.p0 = p;
-                // (`get`: a list may have no rows of one kind.)
-                let (dcb, acb) = (dc.get(b..).unwrap_or(&[]), ac.get(b..).unwrap_or(&[]));
-                let z = sub(q, mul(c.inv_k, p));
-                for (ds, f) in d_sum.iter_mut().zip(dcb.iter().step_by(nb)) {
-                    *ds = add(*ds, mul(*f, z));
-                }
-                for (as_, f) in a_sum.iter_mut().zip(acb.iter().step_by(nb)) {
-                    *as_ = add(*as_, mul(*f, acc));
+            }
+            let (vd, va) = values.split_at_mut(nd);
+            modal_sums::<NB>(nb, dc, &zs, vd);
+            modal_sums::<NB>(nb, ac, &accs, va);
+            if corrected {
+                // Past the table the train has left: the correction rows and the jumps are
+                // zero.
+                let (c0, c1) = correction_rows(k);
+                let jumps =
+                    (!past).then_some((s, &jump_step[..], &jump_slope[..], &jump_offset[..]));
+                add_correction(vd, c0, c1, frac, jumps);
+            }
+            extrema.update(i, &values);
+            if let Some(h) = &mut record {
+                for (row, &v) in h.iter_mut().zip(&values) {
+                    row[i] = v;
                 }
             }
-            settle(
-                i,
-                corr,
-                jumps,
-                d_sum,
-                a_sum,
-                &mut run_d,
-                &mut run_a,
-                &mut record,
-            );
         }
-        run_d.extend(run_a);
-        run_d
+        extrema.into_running()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic spread of values of both signs and several magnitudes.
+    fn value(i: usize) -> f64 {
+        let x = (i as f64 * 0.618_033_988_749_895).fract() - 0.5;
+        x * 10f64.powi((i % 7) as i32 - 3)
+    }
+
+    /// The row pass against the plain sums, mode by mode: sum_n c_n x_n per row (the modes
+    /// padded to whole lane blocks), to 1e-14 of the sum of magnitudes.
+    #[test]
+    fn modal_sums_are_the_plain_dot_products() {
+        for (count, rows) in [(3_usize, 1_usize), (3, 124), (7, 5), (20, 2), (29, 41)] {
+            let nb = count.div_ceil(LANES);
+            let c: Vec<Vec<f64>> = (0..rows)
+                .map(|r| (0..count).map(|n| value(r * 31 + n)).collect())
+                .collect();
+            let x: Vec<f64> = (0..count).map(|n| value(1000 + n)).collect();
+            let coef: Vec<Lane> = c.iter().flat_map(|row| to_lanes(row)).collect();
+            let mut out = vec![f64::NAN; rows];
+            modal_sums::<0>(nb, &coef, &to_lanes(&x), &mut out);
+            for (o, row) in out.iter().zip(&c) {
+                let plain: f64 = row.iter().zip(&x).map(|(a, b)| a * b).sum();
+                let scale: f64 = row.iter().zip(&x).map(|(a, b)| (a * b).abs()).sum();
+                assert!((o - plain).abs() <= 1e-14 * scale, "{o} vs {plain}");
+            }
+            if nb == 1 {
+                let mut fixed = vec![f64::NAN; rows];
+                modal_sums::<1>(nb, &coef, &to_lanes(&x), &mut fixed);
+                assert_eq!(fixed, out);
+            }
+        }
+    }
+
+    /// The correction pass against the plain formula: interpolated static value plus the
+    /// jumps' steps and ramps, or nothing of the jumps past the table, to rounding.
+    #[test]
+    fn the_correction_pass_is_the_plain_formula() {
+        let n = 9;
+        let v: Vec<f64> = (0..n).map(value).collect();
+        let c0: Vec<f64> = (0..n).map(|r| value(50 + r)).collect();
+        let c1: Vec<f64> = (0..n).map(|r| value(80 + r)).collect();
+        let step: Vec<f64> = (0..n).map(|r| value(110 + r)).collect();
+        let slope: Vec<f64> = (0..n).map(|r| value(140 + r)).collect();
+        let offset: Vec<f64> = (0..n).map(|r| value(170 + r)).collect();
+        let (s, frac) = (12.5, 0.375);
+        let mut with = v.clone();
+        add_correction(&mut with, &c0, &c1, frac, Some((s, &step, &slope, &offset)));
+        let mut without = v.clone();
+        add_correction(&mut without, &c0, &c1, frac, None);
+        for r in 0..n {
+            let stat = c0[r] + frac * (c1[r] - c0[r]);
+            let jump = step[r] + slope[r] * s - offset[r];
+            // To rounding: 1e-15 of the magnitudes summed.
+            let scale = v[r].abs() + c0[r].abs() + c1[r].abs();
+            let jump_scale = step[r].abs() + (slope[r] * s).abs() + offset[r].abs();
+            assert!((with[r] - (v[r] + stat + jump)).abs() <= 1e-15 * (scale + jump_scale));
+            assert!((without[r] - (v[r] + stat)).abs() <= 1e-15 * scale);
+        }
+    }
+
+    /// The branch-free extremes against a plain scan: the largest and smallest value of each
+    /// row with the first step that reaches it.
+    #[test]
+    fn extrema_keep_the_first_step_of_each_extreme() {
+        let (rows, steps) = (5, 200);
+        let at = |i: usize, r: usize| (value(i * 13 + r) * 1e3).round() / 10.0;
+        let mut e = Extrema::new(rows);
+        for i in 0..steps {
+            let values: Vec<f64> = (0..rows).map(|r| at(i, r)).collect();
+            e.update(i, &values);
+        }
+        for (r, run) in e.into_running().iter().enumerate() {
+            let series: Vec<f64> = (0..steps).map(|i| at(i, r)).collect();
+            let max = series.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let min = series.iter().copied().fold(f64::INFINITY, f64::min);
+            let first = |m: f64| series.iter().position(|&v| v == m).unwrap();
+            assert_eq!(run.max, (max, first(max)));
+            assert_eq!(run.min, (min, first(min)));
+        }
     }
 }

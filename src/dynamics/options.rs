@@ -47,10 +47,8 @@ pub struct SolverOptions {
     /// At least this many steps while one load crosses the shortest span (default 100).
     pub min_steps_per_passage: usize,
     /// Spacing of the head positions at which the modal load and the static correction are
-    /// tabulated, m; `None`: the static correction every half-wavelength of the highest
-    /// included mode / 200, the modal load at that spacing halved until it is no more than the
-    /// head's travel in one step (each speed reads its own level of one table built for the
-    /// slowest).
+    /// tabulated, m; `None`: the half-wavelength of the highest included mode in the most
+    /// flexible span / 200, at most the beam length / 200 (the same at every speed).
     pub load_table_spacing: Option<f64>,
     /// Refuse a passage needing more steps than this (default 50 million; a sweep keeps only
     /// peaks, so this bounds time, not memory).

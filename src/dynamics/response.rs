@@ -269,7 +269,7 @@ pub fn passage_outputs(
     speed: f64,
     options: &SolverOptions,
 ) -> Result<Passage, AnalysisError> {
-    let prep = prepare(beam, modes, damping, train, outputs, options, speed)?;
+    let prep = prepare(beam, modes, damping, train, outputs, options)?;
     prep.passage(speed, options)
 }
 
@@ -346,8 +346,8 @@ pub fn sweep_outputs(
     )
 }
 
-/// The engine prepared for a sweep over `speeds`: the load table tied to the step of the slowest
-/// one, and every speed's step count checked first so that a bad speed fails before any work.
+/// The engine prepared for a sweep over `speeds` (one load table serves every speed), every
+/// speed's step count checked first so that a bad speed fails before any work.
 fn prepare_sweep(
     beam: &Beam,
     modes: &Modes,
@@ -360,8 +360,7 @@ fn prepare_sweep(
     if speeds.is_empty() {
         return Err(AnalysisError::NoSpeeds);
     }
-    let slowest = speeds.iter().copied().fold(f64::INFINITY, f64::min);
-    let prep = prepare(beam, modes, damping, train, outputs, options, slowest)?;
+    let prep = prepare(beam, modes, damping, train, outputs, options)?;
     for &v in speeds {
         prep.steps(v, options)?;
     }

@@ -389,8 +389,6 @@ pub fn row_sweep(
     if speeds.is_empty() {
         return Err(AnalysisError::NoSpeeds);
     }
-    // The load table is tied to the time step of the slowest speed (see `prepare`).
-    let slowest = speeds.iter().copied().fold(f64::INFINITY, f64::min);
     let classes = row.classes();
     let outputs: Vec<Vec<Output>> = row
         .girders
@@ -408,7 +406,6 @@ pub fn row_sweep(
                 train,
                 &outputs[g],
                 options,
-                slowest,
             )?;
             preps[g] = Some(ClassPrep {
                 prep,

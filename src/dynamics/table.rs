@@ -44,31 +44,25 @@ pub(crate) fn to_lanes(values: &[f64]) -> Vec<Lane> {
 /// patch j. A point force entering or leaving the beam puts a kink in P_n (phi_n is zero at an
 /// end but its slope is not), which linear interpolation would smear over a row; so the table
 /// holds P_n minus the ramps of those kinks ([`LoadTable::kinks`]), which the step loop adds
-/// back exactly while the head is on the table. Stored as `rows` x `blocks` lane blocks, `spacing` apart; every `every`-th row
-/// (`coarse` apart, `coarse_rows` of them) is also a row of the static correction table.
-/// `every` is a power of two, so `spacing` and the positions of the rows are exact halvings
-/// of the coarse ones.
+/// back exactly while the head is on the table. Stored as `rows` x `blocks` lane blocks,
+/// `spacing` apart from head position 0; the static correction table has the same rows. The
+/// spacing does not depend on the speed, so one table serves every speed of a sweep alike.
 pub(crate) struct LoadTable {
     pub spacing: f64,
     pub rows: usize,
     pub blocks: usize,
     pub values: Vec<Lane>,
-    pub every: usize,
-    pub coarse: f64,
-    pub coarse_rows: usize,
     /// The kinks of P at head positions `at` (ascending): from there on P holds the ramp
     /// `slope` x (s - at) (lane blocks, N/(m sqrt(kg))) that the table leaves out.
     pub kinks: Vec<(f64, Vec<Lane>)>,
 }
 
 impl LoadTable {
-    /// Rows `coarse / every` (m) apart from head position 0 until the train has left.
-    pub fn new(modes: &Modes, count: usize, train: &LoadTrain, coarse: f64, every: usize) -> Self {
+    /// Rows `spacing` (m) apart from head position 0 until the train has left.
+    pub fn new(modes: &Modes, count: usize, train: &LoadTrain, spacing: f64) -> Self {
         let len = modes.length;
         let end = len + train.length();
-        let coarse_rows = (end / coarse).ceil() as usize + 1;
-        let spacing = coarse / every as f64;
-        let rows = (coarse_rows - 1) * every + 1;
+        let rows = (end / spacing).ceil() as usize + 1;
         let blocks = count.div_ceil(LANES);
         // A force entering adds the ramp F phi_n'(0) x, one leaving F (-phi_n'(l)) (x - l).
         let enter: Vec<f64> = (0..count).map(|n| modes.shape_slope(n, 0.0)).collect();
@@ -135,9 +129,6 @@ impl LoadTable {
             rows,
             blocks,
             values,
-            every,
-            coarse,
-            coarse_rows,
             kinks,
         }
     }
@@ -169,10 +160,9 @@ pub(crate) fn force_steps(breaks: &[Break], train: &LoadTrain, s: f64) -> f64 {
 /// r_st is the exact static value with the train's head at s (m), from the output's influence
 /// line `lines[r]`, c_n the output's modal row (phi_n(x) for the deflection) and P_n the modal
 /// load of the step. The step loop forms the modal sum on q_n - P_n / omega_n² (the same P_n
-/// it integrates with), and this table holds r_st alone, on the coarse rows of `table`
-/// (`coarse` apart), interpolated linearly: whenever every q_n is quasi-static (q_n = P_n /
-/// omega_n²) the result is the interpolated exact static value, however finely the modal load
-/// is tabulated. Stored as `correction[row * rows_out + r]`, with two zero rows after the last
+/// it integrates with), and this table holds r_st alone, on the rows of `table` (`spacing`
+/// apart), interpolated linearly: whenever every q_n is quasi-static (q_n = P_n /
+/// omega_n²) the result is the interpolated exact static value. Stored as `correction[row * rows_out + r]`, with two zero rows after the last
 /// (past the end of the table the train has left and both terms vanish).
 ///
 /// A line that jumps (a shear under its section, a reaction or an end shear where a force
@@ -193,12 +183,12 @@ pub(crate) fn correction_table(
     if np == 0 {
         return Vec::new();
     }
-    let mut values = vec![0.0; (table.coarse_rows + 2) * np];
-    values[..table.coarse_rows * np]
+    let mut values = vec![0.0; (table.rows + 2) * np];
+    values[..table.rows * np]
         .par_chunks_mut(np)
         .enumerate()
         .for_each(|(j, row)| {
-            let s = j as f64 * table.coarse;
+            let s = j as f64 * table.spacing;
             for (p, out) in row.iter_mut().enumerate() {
                 *out =
                     train_deflection(&lines[p], train, s, len) - force_steps(&breaks[p], train, s);

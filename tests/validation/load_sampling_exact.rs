@@ -14,8 +14,8 @@
 //! damping, modes up to 30 Hz (3 modes); 10 cars of 24.768 m and 690 kN with 8 forces each;
 //! accelerations at both mid-spans. Speeds: 20 to 60 km/h and the bands 130 to 160 and 280 to
 //! 300 km/h (mode-3 resonances), where a table spaced 0.0625 m regardless of the speed, with
-//! the kinks interpolated, biased the peaks low by up to 4 %, plus a few others. The table now
-//! gives them within 0.02 %. Tolerance 0.5 % on the peak |acceleration| of every point at
+//! the kinks interpolated, biased the peaks low by up to 4 %, plus a few others. With the kinks
+//! added exactly, the table (0.0625 m here, at every speed) gives them within 0.04 %. Tolerance 0.5 % on the peak |acceleration| of every point at
 //! every speed: what a design check may lose to the tabulation.
 
 use crate::support::{beam, ei_for_f1};
