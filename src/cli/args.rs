@@ -23,6 +23,10 @@ pub enum Command {
     Report(ReportArgs),
     /// Print the per-speed results of the speed sweep (CSV or JSON).
     Sweep(SweepArgs),
+    /// Print the envelope along the deck, one row per position (CSV or JSON): the max and
+    /// min of deflection, acceleration, moment, shear, rotation and reactions with the speed
+    /// and train of each, and the crawl's.
+    Envelope(EnvelopeArgs),
     /// Check several designs (or variants of one) side by side, ranked by worst utilization;
     /// or study utilization against span length.
     Compare(CompareArgs),
@@ -169,6 +173,20 @@ pub struct SweepArgs {
 pub enum SweepFormat {
     Csv,
     Json,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct EnvelopeArgs {
+    /// The design file (YAML).
+    pub file: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
+    pub format: SweepFormat,
+    /// Write the output to this file (whole or not at all) instead of standard output.
+    #[arg(long, short, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub paths: PathArgs,
 }
 
 #[derive(Debug, clap::Args)]

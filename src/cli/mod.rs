@@ -5,6 +5,7 @@
 pub mod args;
 pub mod check;
 pub mod compare;
+pub mod envelope;
 pub mod identify;
 pub mod init;
 pub mod io;
@@ -202,6 +203,7 @@ pub fn run() -> i32 {
         #[cfg(feature = "report")]
         args::Command::Report(a) => report::run(&a),
         args::Command::Sweep(a) => sweep::run(&a),
+        args::Command::Envelope(a) => envelope::run(&a),
         args::Command::Compare(a) => compare::run(&a),
         args::Command::Schema => schema::run(),
         args::Command::Init(a) => init::run(&a),

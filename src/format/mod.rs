@@ -1,11 +1,13 @@
-//! Renderings of check and sweep results as text for terminals and machines: plain text,
-//! JSON, JUnit XML, Markdown and CSV. Pure functions from results to strings.
+//! Renderings of check and sweep results, and of the envelope along the deck, as text for
+//! terminals and machines: plain text, JSON, JUnit XML, Markdown and CSV. Pure functions from
+//! results to strings.
 
 pub mod baseline;
 pub mod cells;
 pub mod changes;
 pub mod compare;
 pub mod csv;
+pub mod deck;
 pub mod document;
 pub mod junit;
 pub mod markdown;

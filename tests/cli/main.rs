@@ -1,6 +1,6 @@
 //! The `guideway` binary end to end: every example runs and matches its stored result, invalid
-//! input fails with its message, comparisons, baselines and measurements. One test binary: the
-//! crate is linked once.
+//! input fails with its message, comparisons, baselines, measurements and the envelope along
+//! the deck. One test binary: the crate is linked once.
 
 #[path = "../support/mod.rs"]
 mod support;
@@ -8,6 +8,7 @@ mod support;
 mod baseline;
 mod cli;
 mod compare;
+mod envelope;
 mod example_results;
 mod girder_row;
 mod hostile_input;
