@@ -284,6 +284,26 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
   text(7.5pt, fill: muted)[Every section's values are in the JSON result under `load_effect_comparison`.]
 }
 // ---------------------------------------------------------------- end of the load-effect comparison
+// ---------------------------------------------------------------- envelope along the deck
+#if data.at("deck", default: none) != none {
+  let dk = data.deck
+  // The heading stays with its first figure.
+  block(breakable: false)[
+    == Envelope along the deck
+    The largest and smallest value over every speed and train at every span/20 along the deck, each support included, beside the quasi-static crawl for moment and shear. Every position's values: `guideway envelope`.
+    #fig("deck-acceleration", [Deck acceleration along the deck (downward positive); ring: the governing extreme.])
+  ]
+  fig("deck-moment", [Bending moment along the deck (sagging positive), dynamic and crawl; ring: the governing extreme.])
+  fig("deck-shear", [Shear along the deck (positive where the moment grows toward +x), dynamic and crawl; ring: the governing extreme.])
+  table(
+    columns: (1fr, auto, auto, auto, auto, auto, auto),
+    align: (x, y) => if x in (1, 2, 3, 4, 6) and y > 0 { right } else { left },
+    table.header[Quantity][Extreme][x (m)][Span][Speed (km/h)][Train][Crawl],
+    ..dk.maxima.map(r => (r.quantity, r.value_text, r.x_text, r.span_text, r.speed_text, r.train, r.crawl_text)).flatten(),
+  )
+  text(7.5pt, fill: muted)[Extreme: the signed value of larger magnitude over speeds, trains and time at the position of larger magnitude along the deck (a reaction: at its support); crawl: the quasi-static value of the same sign there.]
+}
+// ---------------------------------------------------------------- end of the envelope along the deck
 
 // ---------------------------------------------------------------- inputs and method
 #pagebreak()

@@ -105,7 +105,7 @@ pub fn header() -> Vec<String> {
 }
 
 /// The 1-based span that `x` (m) lies in; a support ends the span to its left.
-fn span_of(supports: &[f64], x: f64) -> usize {
+pub fn span_of(supports: &[f64], x: f64) -> usize {
     let last = supports.len().saturating_sub(1).max(1);
     (1..supports.len())
         .find(|&i| x <= supports[i] + 1e-9)

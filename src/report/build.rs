@@ -808,6 +808,84 @@ pub fn build(
         row: row_view(design, analysis),
         // Set by the caller from the outcome's comparison (see [`load_effects`]).
         load_effects: None,
+        deck: analysis.deck.as_ref().map(|d| deck_view(d, analysis)),
+    }
+}
+
+/// The envelope along the deck for display: the acceleration, moment and shear curves in
+/// m/s², kN·m and kN, and the governing extreme of every quantity with its case.
+fn deck_view(d: &crate::analysis::DeckEnvelope, a: &Analysis) -> view::DeckView {
+    use crate::dynamics::Quantity as Q;
+    let train = |i: usize| a.trains.get(i).map_or_else(String::new, |t| t.name.clone());
+    let span = |x: f64| crate::format::deck::span_of(&d.supports, x).to_string();
+    let with_unit = |v: f64, unit: &str| format!("{}\u{a0}{unit}", format_sig(v, 4));
+    let curves = |q: Q, scale: f64, unit: &str| -> view::DeckCurves {
+        let pts = d.series(q).map_or(&[][..], |s| s.points.as_slice());
+        let crawl = |f: fn(&crate::analysis::CrawlEnvelope) -> f64| -> Vec<f64> {
+            pts.iter()
+                .filter_map(|p| p.crawl.as_ref().map(|c| f(c) * scale))
+                .collect()
+        };
+        let g = d.series(q).and_then(|s| s.governing());
+        let (gx, gv) = g.map_or((f64::NAN, f64::NAN), |p| (p.x, p.peak().value * scale));
+        view::DeckCurves {
+            max: pts.iter().map(|p| p.max.value * scale).collect(),
+            min: pts.iter().map(|p| p.min.value * scale).collect(),
+            crawl_max: crawl(|c| c.max.value),
+            crawl_min: crawl(|c| c.min.value),
+            governing_x_m: gx,
+            governing_value: gv,
+            governing_text: format!(
+                "governing: {} at x\u{a0}=\u{a0}{}\u{a0}m",
+                with_unit(gv, unit),
+                format_sig(gx, 5)
+            ),
+        }
+    };
+    let row = |quantity: String, p: &crate::analysis::DeckPoint, scale: f64, unit: &str| {
+        let e = p.peak();
+        let crawl = p.crawl.as_ref().map(|c| {
+            let v = if e.value >= 0.0 {
+                c.max.value
+            } else {
+                c.min.value
+            };
+            with_unit(v * scale, unit)
+        });
+        view::DeckMaxRow {
+            quantity,
+            value_text: with_unit(e.value * scale, unit),
+            x_text: format_sig(p.x, 5),
+            span_text: span(p.x),
+            speed_text: fmt_fixed(ms_to_kmh(e.speed), 1),
+            train: train(e.train),
+            crawl_text: crawl.unwrap_or_default(),
+        }
+    };
+    let mut maxima = vec![];
+    for (q, name, scale, unit) in [
+        (Q::Deflection, "deflection", 1e3, "mm"),
+        (Q::Acceleration, "acceleration", 1.0, "m/s²"),
+        (Q::BendingMoment, "bending moment", 1e-3, "kN·m"),
+        (Q::Shear, "shear", 1e-3, "kN"),
+        (Q::Rotation, "rotation", 1e3, "mrad"),
+    ] {
+        if let Some(p) = d.series(q).and_then(|s| s.governing()) {
+            maxima.push(row(name.into(), p, scale, unit));
+        }
+    }
+    if let Some(s) = d.series(Q::Reaction) {
+        for (k, p) in s.points.iter().enumerate() {
+            maxima.push(row(format!("reaction, support {}", k + 1), p, 1e-3, "kN"));
+        }
+    }
+    view::DeckView {
+        x_m: d.positions.clone(),
+        supports_m: d.supports.clone(),
+        acceleration: curves(Q::Acceleration, 1.0, "m/s²"),
+        moment: curves(Q::BendingMoment, 1e-3, "kN·m"),
+        shear: curves(Q::Shear, 1e-3, "kN"),
+        maxima,
     }
 }
 

@@ -75,6 +75,15 @@ pub fn render_with_template(
         figures.push(("load-moment", m));
         figures.push(("load-shear", v));
     }
+    for (k, svg) in [
+        ("deck-acceleration", &plots.deck_acceleration),
+        ("deck-moment", &plots.deck_moment),
+        ("deck-shear", &plots.deck_shear),
+    ] {
+        if let Some(svg) = svg {
+            figures.push((k, svg));
+        }
+    }
     let keys: Vec<String> = (0..plots.measured_histories.len())
         .map(|i| format!("measured-history-{i}"))
         .collect();

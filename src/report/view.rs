@@ -54,6 +54,10 @@ pub struct ReportView {
     /// The EN 1991-2:2003 6.4.6.5(3) comparison along the deck, when a check made it.
     #[serde(default)]
     pub load_effects: Option<LoadEffectsView>,
+    /// The envelope along the deck (acceleration, moment, shear figures and the maxima),
+    /// when the analysis computed it.
+    #[serde(default)]
+    pub deck: Option<DeckView>,
 }
 
 /// The results tables. Each covers the quantities swept at every evaluation point: DAF, peak
@@ -226,6 +230,61 @@ pub struct LoadEffectRow {
     /// The trains' side and the static side there (no unit).
     pub trains_text: String,
     pub static_text: String,
+}
+
+/// The envelope along the deck over every speed and train, in display units, with the
+/// maxima of every quantity and where they occur.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DeckView {
+    /// Positions, m, ascending (every span/20, each support once); every curve below has one
+    /// value per position.
+    pub x_m: Vec<f64>,
+    /// Support positions, m.
+    pub supports_m: Vec<f64>,
+    /// Acceleration, m/s² (no crawl).
+    pub acceleration: DeckCurves,
+    /// Bending moment, kN·m, sagging positive.
+    pub moment: DeckCurves,
+    /// Shear, kN.
+    pub shear: DeckCurves,
+    /// One row per quantity (deflection, acceleration, moment, shear, rotation: the extreme
+    /// of larger magnitude along the deck), then one per support for the reaction.
+    pub maxima: Vec<DeckMaxRow>,
+}
+
+/// One quantity along the deck, display units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DeckCurves {
+    /// Signed maximum and minimum over time, speeds and trains, one per position.
+    pub max: Vec<f64>,
+    pub min: Vec<f64>,
+    /// The quasi-static crawl's signed maximum and minimum (empty for the acceleration).
+    pub crawl_max: Vec<f64>,
+    pub crawl_min: Vec<f64>,
+    /// The governing extreme (larger magnitude along the deck): position, m, and value.
+    pub governing_x_m: f64,
+    pub governing_value: f64,
+    /// "governing: 4.733 m/s² at x = 32 m", units kept on their line.
+    pub governing_text: String,
+}
+
+/// One maximum of the envelope along the deck, as displayed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DeckMaxRow {
+    /// "acceleration", "bending moment", "reaction, support 2", ...
+    pub quantity: String,
+    /// Signed value with its unit ("-3875 kN·m").
+    pub value_text: String,
+    /// Position, m (no unit).
+    pub x_text: String,
+    /// Span, 1-based (a support ends the span to its left).
+    pub span_text: String,
+    /// Speed, km/h (no unit).
+    pub speed_text: String,
+    /// Train name (user text).
+    pub train: String,
+    /// The crawl's extreme of the same sign there, with its unit (empty for acceleration).
+    pub crawl_text: String,
 }
 
 /// Title block.

@@ -123,6 +123,17 @@ fn several_trains_name_the_governing_train_and_the_drawn_trains() {
         assert!(t.contains("sagging moment"));
     }
     assert!(html.contains("id=\"fig-load-moment\"") && html.contains("id=\"fig-load-shear\""));
+    // The envelope along the deck (its own block: three figures, each ringing its governing
+    // extreme, and the table of maxima with a row per support's reaction), in both renderings.
+    for t in [&html, &text] {
+        assert!(t.contains("Envelope along the deck"));
+        assert!(t.contains("reaction, support 1") && t.contains("reaction, support 2"));
+        assert!(t.contains("bending moment") && t.contains("kN·m"));
+    }
+    for id in ["fig-deck-acceleration", "fig-deck-moment", "fig-deck-shear"] {
+        assert!(html.contains(&format!("id=\"{id}\"")), "HTML lacks {id}");
+    }
+    assert!(html.contains("governing: ") && html.contains("crawl (quasi-static), max and min"));
     let sections = json["load_effect_comparison"]["sections"]
         .as_array()
         .unwrap();

@@ -6,8 +6,10 @@
 //! setup every figure uses; `speed`, `history`, `resonance`, `modes`, `row` and `identify` draw
 //! the figures of their name, `trains` the small multiples (one small chart per train), `study`
 //! the span study's utilization against span length, `load_effects` the 6.4.6.5(3) envelopes
-//! along the deck. Nothing here reaches back to the renderers.
+//! along the deck, `deck` the envelope along the deck (acceleration, moment, shear). Nothing
+//! here reaches back to the renderers.
 
+mod deck;
 mod history;
 mod identify;
 mod load_effects;
@@ -67,6 +69,11 @@ pub struct Plots {
     /// comparison.
     pub load_moment: Option<String>,
     pub load_shear: Option<String>,
+    /// The envelope along the deck: acceleration, bending moment and shear against x, when
+    /// the view has it.
+    pub deck_acceleration: Option<String>,
+    pub deck_moment: Option<String>,
+    pub deck_shear: Option<String>,
 }
 
 /// Draws every figure of `view`.
@@ -210,6 +217,21 @@ pub fn draw_all(view: &ReportView) -> Result<Plots, ReportError> {
             Some(v) => Some(load_effects::load_effect_plot(v, "shear")?),
             None => None,
         },
+        deck_acceleration: view
+            .deck
+            .as_ref()
+            .map(|d| deck::deck_plot(d, "acceleration"))
+            .transpose()?,
+        deck_moment: view
+            .deck
+            .as_ref()
+            .map(|d| deck::deck_plot(d, "moment"))
+            .transpose()?,
+        deck_shear: view
+            .deck
+            .as_ref()
+            .map(|d| deck::deck_plot(d, "shear"))
+            .transpose()?,
     })
 }
 
