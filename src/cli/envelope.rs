@@ -5,7 +5,7 @@
 use super::args::{EnvelopeArgs, SweepFormat};
 use super::progress::Bar;
 use super::{CliError, EXIT_PASS, emit};
-use guideway::format::deck;
+use guideway::format::deck_table;
 use guideway::pipeline::{self, RulesSource};
 
 pub fn run(a: &EnvelopeArgs) -> Result<i32, CliError> {
@@ -24,8 +24,8 @@ pub fn run(a: &EnvelopeArgs) -> Result<i32, CliError> {
     };
     let trains: Vec<&str> = analysis.trains.iter().map(|t| t.name.as_str()).collect();
     let text = match a.format {
-        SweepFormat::Csv => deck::render_csv(env, &trains),
-        SweepFormat::Json => deck::render_json(env, &trains),
+        SweepFormat::Csv => deck_table::render_csv(env, &trains),
+        SweepFormat::Json => deck_table::render_json(env, &trains),
     };
     emit(a.output.as_deref(), &text)?;
     Ok(EXIT_PASS)

@@ -7,7 +7,7 @@ pub mod cells;
 pub mod changes;
 pub mod compare;
 pub mod csv;
-pub mod deck;
+pub mod deck_table;
 pub mod document;
 pub mod junit;
 pub mod markdown;

@@ -817,7 +817,7 @@ pub fn build(
 fn deck_view(d: &crate::analysis::DeckEnvelope, a: &Analysis) -> view::DeckView {
     use crate::dynamics::Quantity as Q;
     let train = |i: usize| a.trains.get(i).map_or_else(String::new, |t| t.name.clone());
-    let span = |x: f64| crate::format::deck::span_of(&d.supports, x).to_string();
+    let span = |x: f64| crate::format::deck_table::span_of(&d.supports, x).to_string();
     let with_unit = |v: f64, unit: &str| format!("{}\u{a0}{unit}", format_sig(v, 4));
     let curves = |q: Q, scale: f64, unit: &str| -> view::DeckCurves {
         let pts = d.series(q).map_or(&[][..], |s| s.points.as_slice());
