@@ -16,7 +16,9 @@ use crate::model::Design;
 use serde::Serialize;
 
 pub mod deck;
-pub use deck::{CrawlEnvelope, CrawlExtreme, DeckEnvelope, DeckPoint, DeckSeries};
+pub use deck::{
+    CrawlEnvelope, CrawlExtreme, DeckEnvelope, DeckPeak, DeckPoint, DeckSeries, DeckSpeed,
+};
 
 /// Everything computed for one design.
 #[derive(Debug, Clone)]
@@ -896,6 +898,66 @@ speeds:
                 .points
                 .len(),
             2
+        );
+    }
+
+    /// The per-speed peaks of the deck are the same numbers as its envelope, folded the other
+    /// way: per speed and train over positions, then over speeds and trains they give each
+    /// series' largest maximum and smallest minimum along the deck, at the same position.
+    #[test]
+    fn the_deck_per_speed_peaks_fold_to_its_envelope() {
+        let design = crate::model::parse_design("two.yaml", DESIGN).expect("design");
+        let a = analyze_with(
+            &design,
+            &AnalysisNeeds {
+                deck: true,
+                ..AnalysisNeeds::default()
+            },
+        )
+        .expect("with the deck");
+        let deck = a.deck.as_ref().expect("deck");
+        assert_eq!(deck.per_speed.len(), a.speeds.len());
+        for (d, &v) in deck.per_speed.iter().zip(&a.speeds) {
+            assert_eq!(d.speed, v);
+            assert_eq!(d.trains.len(), a.trains.len());
+            for peaks in &d.trains {
+                let names: Vec<_> = peaks.iter().map(|q| q.quantity).collect();
+                let series: Vec<_> = deck.series.iter().map(|s| s.quantity).collect();
+                assert_eq!(names, series);
+            }
+        }
+        let all: Vec<usize> = (0..a.speeds.len()).collect();
+        for s in &deck.series {
+            let mut hi = f64::NEG_INFINITY;
+            let mut lo = f64::INFINITY;
+            let (mut hi_x, mut lo_x) = (f64::NAN, f64::NAN);
+            for i in 0..a.speeds.len() {
+                for t in 0..a.trains.len() {
+                    let q = deck.at_speed(i, t, s.quantity).expect("peaks");
+                    if q.max.value > hi {
+                        (hi, hi_x) = (q.max.value, q.max.x);
+                    }
+                    if q.min.value < lo {
+                        (lo, lo_x) = (q.min.value, q.min.x);
+                    }
+                }
+            }
+            let (m, n) = (s.largest_max().unwrap(), s.smallest_min().unwrap());
+            assert_eq!((hi, hi_x), (m.max.value, m.x), "{:?}", s.quantity);
+            assert_eq!((lo, lo_x), (n.min.value, n.x), "{:?}", s.quantity);
+            let g = s.governing().unwrap();
+            let p = deck.peak_over(s.quantity, &all).expect("peak");
+            assert_eq!(p.value.abs(), g.peak().value.abs(), "{:?}", s.quantity);
+            assert_eq!(a.speeds[p.speed_index], p.speed);
+        }
+        // A speed range reads only its speeds.
+        let first = deck
+            .peak_over(dynamics::Quantity::Acceleration, &[0])
+            .expect("first speed");
+        assert_eq!(first.speed_index, 0);
+        assert!(
+            deck.peak_over(dynamics::Quantity::Acceleration, &[])
+                .is_none()
         );
     }
 }

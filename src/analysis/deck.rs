@@ -2,11 +2,15 @@
 //! at every span/20 along every span (supports included, each once) and the reaction at
 //! every support, each as its signed maximum and minimum over time, speeds and trains with
 //! the case that gives it, beside the exact quasi-static crawl of the static-type quantities
-//! over trains. Keeps envelopes only, never a value per position and speed. Pure
+//! over trains; and per speed and train the extremes over positions of each quantity
+//! ([`DeckEnvelope::per_speed`], for checks over a speed range and the per-speed `sweep`
+//! columns). Keeps envelopes only, never a value per position and speed. Pure
 //! computation; the named evaluation points and their DAF checks are untouched by it.
 
 use super::{OutputExtreme, Progress};
-use crate::dynamics::{self, AnalysisError, Modes, Output, Quantity, StaticExtremes};
+use crate::dynamics::{
+    self, AnalysisError, Modes, Output, Quantity, QuantityPeaks, StaticExtremes,
+};
 use crate::model::Design;
 use serde::Serialize;
 
@@ -35,6 +39,39 @@ pub struct DeckEnvelope {
     /// One series per quantity: those of [`DECK_QUANTITIES`] at every position, in that order,
     /// then [`Quantity::Reaction`] at every support.
     pub series: Vec<DeckSeries>,
+    /// One entry per speed of the analysis, aligned with [`super::Analysis::speeds`]: per
+    /// train, per quantity (in series order), the signed maximum and minimum over every
+    /// position (over time at that speed) with the position giving each.
+    pub per_speed: Vec<DeckSpeed>,
+}
+
+/// The deck's extremes over positions at one speed, per train.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DeckSpeed {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// One list per train, in the order of [`super::Analysis::trains`]; each holds one entry
+    /// per series of [`DeckEnvelope::series`], in that order.
+    pub trains: Vec<Vec<QuantityPeaks>>,
+}
+
+/// The largest magnitude of one quantity over the deck, a set of speeds and every train.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DeckPeak {
+    /// Signed value of the largest magnitude, SI units of the quantity.
+    pub value: f64,
+    /// Position, m.
+    pub x: f64,
+    /// Index into [`super::Analysis::speeds`].
+    pub speed_index: usize,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Time within that passage, s.
+    pub time: f64,
+    /// Head position at that time, m.
+    pub head: f64,
+    /// Index into [`super::Analysis::trains`].
+    pub train: usize,
 }
 
 /// One quantity along the deck.
@@ -134,6 +171,47 @@ impl DeckEnvelope {
     pub fn series(&self, quantity: Quantity) -> Option<&DeckSeries> {
         self.series.iter().find(|s| s.quantity == quantity)
     }
+
+    /// The extremes over positions of `quantity` at speed index `i` (into
+    /// [`super::Analysis::speeds`]) for train `t`, if there are any.
+    pub fn at_speed(&self, i: usize, t: usize, quantity: Quantity) -> Option<&QuantityPeaks> {
+        self.per_speed
+            .get(i)?
+            .trains
+            .get(t)?
+            .iter()
+            .find(|q| q.quantity == quantity)
+    }
+
+    /// The largest magnitude of `quantity` over every position, the speeds of index `speeds`
+    /// and every train (the first speed, then train, then position on a tie). `None` when
+    /// none of those speeds has the quantity.
+    pub fn peak_over(&self, quantity: Quantity, speeds: &[usize]) -> Option<DeckPeak> {
+        let mut best: Option<DeckPeak> = None;
+        for &i in speeds {
+            let Some(s) = self.per_speed.get(i) else {
+                continue;
+            };
+            for t in 0..s.trains.len() {
+                let Some(q) = self.at_speed(i, t, quantity) else {
+                    continue;
+                };
+                let p = q.peak();
+                if best.is_none_or(|b| p.value.abs() > b.value.abs()) {
+                    best = Some(DeckPeak {
+                        value: p.value,
+                        x: p.x,
+                        speed_index: i,
+                        speed: s.speed,
+                        time: p.time,
+                        head: p.head,
+                        train: t,
+                    });
+                }
+            }
+        }
+        best
+    }
 }
 
 /// The positions of the envelope along `beam`, m: every span/[`DIVISIONS_PER_SPAN`] of every
@@ -176,6 +254,13 @@ pub fn deck_envelope(
     let supports = beam.supports();
     let outputs = deck_outputs(&positions, &supports);
     let mut points: Vec<Option<DeckPoint>> = vec![None; outputs.len()];
+    let mut per_speed: Vec<DeckSpeed> = speeds
+        .iter()
+        .map(|&speed| DeckSpeed {
+            speed,
+            trains: Vec::with_capacity(design.trains.len()),
+        })
+        .collect();
     for (t, train) in design.trains.iter().enumerate() {
         let env = dynamics::sweep_envelope(
             beam,
@@ -187,6 +272,9 @@ pub fn deck_envelope(
             &design.solver,
             &|| progress.tick(),
         )?;
+        for (d, s) in per_speed.iter_mut().zip(&env.per_speed) {
+            d.trains.push(s.quantities.clone());
+        }
         for (k, p) in points.iter_mut().enumerate() {
             let e = env.extremes[k];
             let at = |x: &dynamics::SweepExtreme| OutputExtreme {
@@ -254,6 +342,7 @@ pub fn deck_envelope(
         positions,
         supports,
         series,
+        per_speed,
     })
 }
 

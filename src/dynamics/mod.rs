@@ -41,9 +41,9 @@ pub use output::{
     Extreme, Extremes, Output, Quantity, StaticExtreme, StaticExtremes, SweepExtreme, SweepExtremes,
 };
 pub use response::{
-    Passage, PointOutputs, PointPeak, SpeedResult, SweepEnvelope, SweepResult, passage,
-    passage_outputs, point_outputs, sweep, sweep_envelope, sweep_outputs,
-    sweep_outputs_with_progress, sweep_with_progress,
+    Passage, PlacedExtreme, PointOutputs, PointPeak, QuantityPeaks, SpeedPeaks, SpeedResult,
+    SweepEnvelope, SweepResult, passage, passage_outputs, point_outputs, sweep, sweep_envelope,
+    sweep_outputs, sweep_outputs_with_progress, sweep_with_progress,
 };
 pub use row::{Girder, GirderSweep, JointSweep, Row, RowSweep, row_sweep};
 pub use statics::{

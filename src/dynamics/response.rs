@@ -1,6 +1,7 @@
 //! Moving-load response by modal superposition, the public face of the engine: one passage ([`passage_outputs`]: peaks and histories) and the parallel
 //! speed sweep ([`sweep_outputs`]: peaks per speed, one governing history; [`sweep_envelope`]:
-//! the envelope over speeds alone, for long output lists) of a list of
+//! the envelope over speeds, with per speed only the extremes over positions of each quantity,
+//! for long output lists) of a list of
 //! [`Output`]s, with the per-point view of deflection and acceleration ([`PointPeak`],
 //! [`passage`], [`sweep`]) that the rules and the report read. Damping and the solver
 //! options live in `options`, the step loop in `kernel`, the load tables in `table`; nothing
@@ -455,14 +456,94 @@ pub struct SweepEnvelope {
     pub statics: Vec<Option<StaticExtremes>>,
     /// Number of modes superposed.
     pub mode_count: usize,
+    /// One entry per speed, in the order of `speeds`: per quantity, the extremes over every
+    /// output of that quantity at that speed ([`SpeedPeaks`]). Envelopes over positions, never
+    /// a value per output and speed.
+    pub per_speed: Vec<SpeedPeaks>,
+}
+
+/// The extremes over positions of every quantity of a sweep's output list at one speed.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SpeedPeaks {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// One per quantity of the output list, in the order the quantities first appear in it.
+    pub quantities: Vec<QuantityPeaks>,
+}
+
+/// Signed maximum and minimum over every output of one quantity (over positions and time) at
+/// one speed, each with the position giving it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct QuantityPeaks {
+    pub quantity: Quantity,
+    /// The largest signed value over the outputs of the quantity (the first output, in list
+    /// order, on a tie).
+    pub max: PlacedExtreme,
+    /// The smallest signed value, likewise.
+    pub min: PlacedExtreme,
+}
+
+impl QuantityPeaks {
+    /// The extreme of larger magnitude (the maximum when both are equal), signed.
+    pub fn peak(&self) -> PlacedExtreme {
+        if self.max.value >= -self.min.value {
+            self.max
+        } else {
+            self.min
+        }
+    }
+}
+
+/// One signed extreme at one speed with the position where it occurs.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct PlacedExtreme {
+    /// Signed value, SI units of the quantity.
+    pub value: f64,
+    /// Position of the output giving it, m.
+    pub x: f64,
+    /// Time within the passage, s.
+    pub time: f64,
+    /// Head position at that time, m.
+    pub head: f64,
+}
+
+/// Per quantity of `outputs`, the extremes over its outputs of one speed's `extremes` (in
+/// output order).
+fn speed_peaks(speed: f64, outputs: &[Output], extremes: &[Extremes]) -> SpeedPeaks {
+    let mut quantities: Vec<QuantityPeaks> = vec![];
+    for (o, e) in outputs.iter().zip(extremes) {
+        let at = |x: &super::output::Extreme| PlacedExtreme {
+            value: x.value,
+            x: o.x,
+            time: x.time,
+            head: x.head,
+        };
+        match quantities.iter_mut().find(|q| q.quantity == o.quantity) {
+            None => quantities.push(QuantityPeaks {
+                quantity: o.quantity,
+                max: at(&e.max),
+                min: at(&e.min),
+            }),
+            Some(q) => {
+                if e.max.value > q.max.value {
+                    q.max = at(&e.max);
+                }
+                if e.min.value < q.min.value {
+                    q.min = at(&e.min);
+                }
+            }
+        }
+    }
+    SpeedPeaks { speed, quantities }
 }
 
 /// The envelope over speeds ([`SweepExtremes`]) of every output in `outputs` (positions on
 /// supports allowed) at every speed in `speeds` (m/s), evaluated in parallel like
 /// [`sweep_outputs`] and with the same numbers, but folded as it goes: memory holds one
 /// extremes list per worker, never one per speed, and no history is recorded. For long output
-/// lists over many speeds (the envelope along the deck). The first speed wins a tie. Calls
-/// `done` once after each speed.
+/// lists over many speeds (the envelope along the deck). The first speed wins a tie. Also
+/// keeps, per speed, the extremes over positions of each quantity ([`SpeedPeaks`]: a few
+/// numbers per speed, whatever the number of outputs). Calls `done` once after each speed.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_envelope(
     beam: &Beam,
@@ -492,28 +573,37 @@ pub fn sweep_envelope(
             })
             .collect()
     };
-    // rayon's reduce combines neighbours in speed order, so the first speed keeps a tie.
-    let extremes = speeds
+    // rayon's reduce combines neighbours in speed order, so the first speed keeps a tie and
+    // the per-speed peaks stay in speed order.
+    let (extremes, per_speed) = speeds
         .par_iter()
         .map(|&speed| {
             let (dt, steps) = prep.steps(speed, options)?;
             let (extremes, _) = prep.run(speed, dt, steps, false);
             done();
-            Ok(extremes
-                .iter()
-                .map(|e| SweepExtremes {
-                    max: SweepExtreme::at(speed, &e.max),
-                    min: SweepExtreme::at(speed, &e.min),
-                })
-                .collect::<Vec<_>>())
+            let peaks = speed_peaks(speed, outputs, &extremes);
+            Ok((
+                extremes
+                    .iter()
+                    .map(|e| SweepExtremes {
+                        max: SweepExtreme::at(speed, &e.max),
+                        min: SweepExtreme::at(speed, &e.min),
+                    })
+                    .collect::<Vec<_>>(),
+                vec![peaks],
+            ))
         })
-        .try_reduce_with(|a, b| Ok(merge(a, b)))
+        .try_reduce_with(|(a, mut pa), (b, pb)| {
+            pa.extend(pb);
+            Ok((merge(a, b), pa))
+        })
         .unwrap_or(Err(AnalysisError::NoSpeeds))?;
     Ok(SweepEnvelope {
         outputs: outputs.to_vec(),
         extremes,
         statics: prep.statics.clone(),
         mode_count: modes.len(),
+        per_speed,
     })
 }
 
