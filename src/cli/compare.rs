@@ -81,7 +81,7 @@ fn outputs(a: &CompareArgs) -> Vec<&Path> {
 
 /// Analyses and evaluates one candidate.
 fn check_loaded(design: Loaded) -> Result<Checked, CliError> {
-    // The comparison reads the named points only: no envelope along the deck.
+    // The envelope along the deck only where a check of the rule set reads it.
     Ok(pipeline::check_with(design, &Bar::new(), false)?)
 }
 

@@ -69,7 +69,8 @@ pub struct MeasuredPassage<'a> {
 
 /// Analyses and evaluates a loaded design against its rule set. The envelope along the deck
 /// ([`Analysis::deck`]) is computed when a check of the rule set reads it (the 6.4.6.5(3)
-/// load-effect comparison, capacities): it costs far more than the named points.
+/// load-effect comparison, capacities, the peak accelerations along the deck): it costs far
+/// more than the named points.
 /// `loaded.rules` must be set (load with [`RulesSource::Design`] or [`RulesSource::Given`]).
 pub fn check(loaded: Loaded, progress: &dyn Progress) -> Result<Checked, CheckError> {
     check_with(loaded, progress, false)

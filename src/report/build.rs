@@ -176,7 +176,19 @@ fn sweep_plot(design: &Design, a: &Analysis, findings: &[Finding]) -> SweepPlot 
     let mark = |figure: Figure| -> Option<GoverningMark> {
         let f = finding(figure)?;
         let label = f.governing.point.as_ref()?;
-        let point = design.points.iter().position(|p| &p.label == label)?;
+        // A deck position (the acceleration checks read the whole deck): the named point
+        // nearest to it carries the ring.
+        let point = match design.points.iter().position(|p| &p.label == label) {
+            Some(j) => j,
+            None => {
+                let x = f.governing.x_m?;
+                (0..design.points.len()).min_by(|&i, &j| {
+                    (design.points[i].x - x)
+                        .abs()
+                        .total_cmp(&(design.points[j].x - x).abs())
+                })?
+            }
+        };
         let speed_kmh = f.governing.speed_kmh?;
         let speed_index =
             crate::analysis::nearest_speed(&a.speeds, crate::units::kmh_to_ms(speed_kmh))?;

@@ -220,6 +220,17 @@ impl CheckKind {
         }
     }
 
+    /// Whether the kind reads the envelope along the deck ([`crate::analysis::Analysis::deck`]):
+    /// the 6.4.6.5(3) comparison and its capacities, and the acceleration checks (the peak
+    /// over every deck position).
+    pub fn reads_deck(&self) -> bool {
+        self.load_effect_factors().is_some()
+            || matches!(
+                self,
+                CheckKind::MaxAcceleration { .. } | CheckKind::MaxDeckAccelerationByTrack { .. }
+            )
+    }
+
     /// The kind without its parameters: its row of the kind table.
     pub fn kind(&self) -> Kind {
         match self {

@@ -5,10 +5,7 @@
 //! here, never copied. Each working gives the table row or formula used, with L and the other
 //! numbers substituted.
 
-use super::{
-    Governing, Measure, WorkingLine, governing_at, missing, q, q_limit, speeds_in_range,
-    sweep_lines, worst,
-};
+use super::{Governing, Measure, WorkingLine, missing, q, q_limit, speeds_in_range};
 use crate::analysis::Analysis;
 use crate::codes::en1991_2::{self as en, FrequencyCheck};
 use crate::model::Design;
@@ -364,12 +361,13 @@ pub(super) fn deck_acceleration_by_track(
     let name = track.describe();
     let limit = en::deck_acceleration_limit(track);
     let idx = speeds_in_range(a, design, speed_factor);
-    let (acc, i, j, t) = worst(a, &idx, design.points.len(), |p, _| p.max_acceleration);
-    let mut working = sweep_lines(design, a, speed_factor, &idx, i, j, t);
+    let peak = super::sweep::peak_acceleration(design, a, speed_factor, &idx);
+    let (acc, i) = (peak.value, peak.speed_index);
+    let mut working = peak.working;
     working.push(modes_line(a));
     working.push(WorkingLine::new(
         "peak deck acceleration",
-        "max |a(x, t)| over the passage",
+        "max |a(x, t)| over the passage, the deck and the points",
         String::new(),
         q(acc, "m/s^2"),
     ));
@@ -385,7 +383,7 @@ pub(super) fn deck_acceleration_by_track(
         limit,
         unit: "m/s^2",
         max: true,
-        governing: governing_at(design, a, i, j, t),
+        governing: peak.governing,
         informative: false,
         detail: format!(
             "peak deck acceleration {} m/s^2 at {} km/h (speeds up to {} × {} km/h = {} km/h) against {} m/s^2 for {name}; {}",

@@ -283,11 +283,8 @@ pub fn analysis_needs(rules: &RuleSet, design: &Design) -> Result<AnalysisNeeds,
             )
         }),
         // The envelope along the deck is the caller's to ask for (see `pipeline::analyze`),
-        // unless a check of the set compares the load effects along it.
-        deck: rules
-            .checks
-            .iter()
-            .any(|c| c.kind.load_effect_factors().is_some()),
+        // unless a check of the set reads it (load effects, accelerations along the deck).
+        deck: rules.checks.iter().any(|c| c.kind.reads_deck()),
     })
 }
 
