@@ -1,4 +1,5 @@
-//! `guideway sweep`: the per-speed peaks of the sweep as CSV or JSON on standard output.
+//! `guideway sweep`: the per-speed peaks of the sweep as CSV or JSON on standard output, with
+//! the per-speed peaks along the deck (the envelope along the deck is always computed).
 
 use super::args::{SweepArgs, SweepFormat};
 use super::progress::Bar;
@@ -20,6 +21,9 @@ struct Row<'a> {
     static_deflection_mm: f64,
     daf: f64,
     max_acceleration_m_s2: f64,
+    /// The per-speed deck columns (`format::deck::sweep_columns`).
+    #[serde(flatten)]
+    deck: serde_json::Map<String, serde_json::Value>,
 }
 
 pub fn run(a: &SweepArgs) -> Result<i32, CliError> {
@@ -28,14 +32,23 @@ pub fn run(a: &SweepArgs) -> Result<i32, CliError> {
     let outputs: Vec<&std::path::Path> = a.output.as_deref().into_iter().collect();
     super::check::refuse_outputs(&outputs, &d.files)?;
     let design = &d.design.design;
-    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new(), false)?;
+    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new(), true)?;
     let text = match a.format {
         SweepFormat::Csv => format::csv::render(design, &analysis),
         SweepFormat::Json => {
             let der = &analysis.derived;
             let mut rows = vec![];
-            for tr in &analysis.trains {
+            let columns = format::deck::sweep_columns();
+            for (t, tr) in analysis.trains.iter().enumerate() {
                 for (i, &v) in analysis.speeds.iter().enumerate() {
+                    let deck: serde_json::Map<String, serde_json::Value> = match &analysis.deck {
+                        Some(deck) => columns
+                            .iter()
+                            .zip(format::deck::sweep_values(deck, i, t))
+                            .map(|(c, x)| (c.clone(), serde_json::json!(x)))
+                            .collect(),
+                        None => serde_json::Map::new(),
+                    };
                     for (j, p) in design.points.iter().enumerate() {
                         let r = &tr.sweep.speeds[i].points[j];
                         rows.push(Row {
@@ -49,6 +62,7 @@ pub fn run(a: &SweepArgs) -> Result<i32, CliError> {
                             static_deflection_mm: r.static_deflection * 1e3,
                             daf: r.daf,
                             max_acceleration_m_s2: r.max_acceleration,
+                            deck: deck.clone(),
                         });
                     }
                 }

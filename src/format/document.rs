@@ -165,6 +165,10 @@ pub struct AnalysisInfo {
     /// How the sweep was refined around its response peaks (empty when it was not).
     #[serde(default)]
     pub peak_refinement: String,
+    /// The envelope along the deck in display units ([`super::deck::deck_json`]), when the
+    /// analysis made it (a check of the rule set reads it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deck: Option<serde_json::Value>,
 }
 
 fn status_str(s: Status) -> String {
@@ -278,6 +282,7 @@ impl CheckDocument {
                     .map(|t| t.sweep.time_step_rule.clone())
                     .unwrap_or_default(),
                 peak_refinement: peak_refinement(analysis),
+                deck: super::deck::deck_json(analysis),
             },
             measurements: measurements(design, analysis, peaks),
             baseline: None,

@@ -6,6 +6,7 @@ pub mod cells;
 pub mod changes;
 pub mod compare;
 pub mod csv;
+pub mod deck;
 pub mod document;
 pub mod junit;
 pub mod markdown;

@@ -8,6 +8,7 @@ mod support;
 mod baseline;
 mod cli;
 mod compare;
+mod deck_outputs;
 mod example_results;
 mod girder_row;
 mod hostile_input;
