@@ -208,7 +208,7 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
 // ---------------------------------------------------------------- figures
 #pagebreak()
 = 3 Figures
-#fig("daf", [Dynamic amplification factor against speed at each evaluation point, with the limit, the design speed and the governing case; top axis: frequency ratio η = v / (l f1).#data.captions.daf])
+#fig("daf", [#data.captions.daf_lead#data.captions.daf])
 #fig("acceleration", [Peak deck acceleration against speed.#data.captions.acceleration])
 #fig("deflection", [Peak dynamic deflection against speed.#data.captions.deflection])
 #if data.measured.len() > 0 [
@@ -235,9 +235,9 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
   )
 } else [None: no natural frequency is crossed inside the sweep range.]
 
-#fig("modes", [First mode shapes of the beam, normalized to a maximum of 1.])
+#fig("modes", [#data.captions.modes])
 #if data.has_history {
-  fig("history", [Deflection and acceleration time histories at #data.plots.history.point_label, at the governing speed#if data.plots.history.at("train", default: none) != none [, train #data.plots.history.train].])
+  fig("history", [#data.captions.history])
 }
 #for (i, m) in data.plots.at("measured_histories", default: ()).enumerate() {
   fig("measured-history-" + str(i), [Measured against computed deflection history at #m.point_label, #m.speed_text~km/h (#m.train); measured: #m.file, #m.note.])
@@ -286,13 +286,31 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
 // ---------------------------------------------------------------- end of the load-effect comparison
 
 // ---------------------------------------------------------------- inputs and method
-#pagebreak()
+// No page break before: the figures' last page is often half empty.
 = 4 Inputs as interpreted
 #table(
   columns: (auto, 1fr, auto),
   table.header[Field][Value][Source],
   ..data.inputs.map(i => (text(font: "DejaVu Sans Mono", i.path), i.value, if i.default { text(fill: muted)[default] } else if i.at("derived", default: false) { text(fill: muted)[derived] } else [design file])).flatten(),
 )
+
+// ---------------------------------------------------------------- model sketch and axle diagrams
+#let model = data.at("model", default: none)
+#if model != none and "model" in figs [
+  == Model sketch
+  #fig("model", [The beam as analysed: spans with their lengths, supports, evaluation points (labelled above the beam) and section properties per span#if model.joints_m.len() > 0 [; dashed red: the joints between girders]. #model.supports_note])
+  #table(
+    columns: (auto, auto, auto, auto, auto),
+    align: (x, y) => if x in (1, 2, 3) and y > 0 { right } else { left },
+    table.header[Span][Length][EI][m][EI from],
+    ..model.spans.map(s => (s.label, s.length_text, s.ei_text, s.mass_text, if s.ei_derived [derived from f1] else [design file])).flatten(),
+  )
+]
+#if "axles" in figs [
+  == Trains: axle diagrams
+  #fig("axles", [The loads of each train against the distance behind its head: stems are concentrated forces (kN), shaded bands uniform loads (kN/m); one chart per train on common axes.])
+]
+// ---------------------------------------------------------------- end of model sketch and axle diagrams
 
 = 5 Method and assumptions
 #table(

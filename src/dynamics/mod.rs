@@ -47,6 +47,6 @@ pub use response::{
 };
 pub use row::{Girder, GirderSweep, JointSweep, Row, RowSweep, row_sweep};
 pub use statics::{
-    StaticPeak, static_deflection_envelope, static_deflection_point, static_deflection_udl,
-    static_envelope, static_value, static_value_udl,
+    StaticPeak, static_deflection_crawl, static_deflection_envelope, static_deflection_point,
+    static_deflection_udl, static_envelope, static_value, static_value_udl,
 };

@@ -437,6 +437,26 @@ pub fn static_deflection_envelope(
         .collect())
 }
 
+/// The quasi-static crawl curve itself: the exact static deflection at `x` (m, downward
+/// positive, m) with the head of `train` at each of `heads` (m from the start of the beam;
+/// head positions beyond the beam carry only the loads still on it). Its largest |w| over a
+/// fine enough set of head positions is [`static_deflection_envelope`]'s peak, whose head
+/// position it also reproduces; a report draws it beside the dynamic history (head = v t).
+/// Errors with [`AnalysisError::PointOutsideBeam`] for x off the beam.
+pub fn static_deflection_crawl(
+    beam: &Beam,
+    train: &LoadTrain,
+    x: f64,
+    heads: &[f64],
+) -> Result<Vec<f64>, AnalysisError> {
+    let len = beam.length();
+    let line = influence_line(beam, x).ok_or(AnalysisError::PointOutsideBeam { x, length: len })?;
+    Ok(heads
+        .iter()
+        .map(|&s| train_deflection(&line, train, s, len))
+        .collect())
+}
+
 /// Refuses a crawl of `train` over `beam` that would need more than [`MAX_CRAWL_EVALUATIONS`]
 /// load evaluations per influence line.
 pub(crate) fn check_crawl(beam: &Beam, train: &LoadTrain) -> Result<(), AnalysisError> {
@@ -595,6 +615,39 @@ mod tests {
         let env = static_deflection_envelope(&beam, &LoadTrain::single("p", 1e5), &[5.0]).unwrap();
         assert!((env[0].max_deflection - want).abs() < 1e-9 * want);
         assert!((env[0].head_position - 5.0).abs() < 1e-6);
+    }
+
+    /// The crawl curve of one force P over a simple span l at midspan is the influence line
+    /// P a (3 l² - 4 a²) / (48 EI) for the force at a <= l/2 (Timoshenko and Gere 1961), zero
+    /// before the head enters and after it leaves; its peak is the envelope's, P l³ / (48 EI).
+    #[test]
+    fn crawl_curve_of_one_force_is_the_influence_line() {
+        let (l, ei, p) = (10.0, 2e9, 1e5);
+        let beam = Beam {
+            spans: vec![Span {
+                length: l,
+                ei,
+                mass: 1.0,
+            }],
+        };
+        let train = LoadTrain::single("p", p);
+        let heads = [-1.0, 0.0, 2.0, 4.0, 5.0, 7.0, 10.0, 11.0];
+        let w = static_deflection_crawl(&beam, &train, l / 2.0, &heads).unwrap();
+        for (&s, &w) in heads.iter().zip(&w) {
+            let a = if s <= l / 2.0 { s } else { l - s };
+            let want = if (0.0..=l).contains(&s) {
+                p * a * (3.0 * l * l - 4.0 * a * a) / (48.0 * ei)
+            } else {
+                0.0
+            };
+            assert!(
+                (w - want).abs() <= 1e-9 * p * l.powi(3) / (48.0 * ei),
+                "{s}: {w} vs {want}"
+            );
+        }
+        let env = static_deflection_envelope(&beam, &train, &[l / 2.0]).unwrap();
+        assert!((w[4] - env[0].max_deflection).abs() < 1e-12 * env[0].max_deflection);
+        assert!(static_deflection_crawl(&beam, &train, 11.0, &heads).is_err());
     }
 
     /// A span of 1 µm next to a 25 m span: the two close supports clamp the long span, which

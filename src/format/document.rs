@@ -337,18 +337,26 @@ pub fn peak_refinement(a: &Analysis) -> String {
     if a.refined_peaks.is_empty() {
         return String::new();
     }
-    let mut v: Vec<f64> = a.refined_peaks.iter().map(|s| ms_to_kmh(*s)).collect();
-    v.sort_by(f64::total_cmp);
-    v.dedup_by(|x, y| (*x - *y).abs() < 0.5);
-    let list: Vec<String> = v.iter().map(|s| format!("{s:.0}")).collect();
+    let v: Vec<f64> = a.refined_peaks.iter().map(|s| ms_to_kmh(*s)).collect();
+    let list = refined_speeds_text(&v);
     format!(
-        "speeds refined around {} response peaks ({} km/h), those of the whole sweep and of each check's own speed range, in {} rounds, each dividing the step by {}: {} speeds evaluated in all",
-        v.len(),
+        "speeds refined around the response peaks near {} km/h (to the nearest km/h; a peak refined again in a later round is listed once), those of the whole sweep and of each check's own speed range, in {} rounds, each dividing the step by {}: {} speeds evaluated in all",
         list.join(", "),
         crate::analysis::PEAK_ROUNDS,
         crate::analysis::PEAK_SUBDIVISIONS,
         a.speeds.len()
     )
+}
+
+/// The refined peak speeds (km/h) as listed: ascending, to the nearest km/h, each printed
+/// speed once (each round refines again around the peaks of the last, so 236.4 and 236.45
+/// both print as 236).
+fn refined_speeds_text(kmh: &[f64]) -> Vec<String> {
+    let mut v = kmh.to_vec();
+    v.sort_by(f64::total_cmp);
+    let mut list: Vec<String> = v.iter().map(|s| format!("{s:.0}")).collect();
+    list.dedup();
+    list
 }
 
 fn measurements(
@@ -376,6 +384,14 @@ fn measurements(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The review's "477, 477": speeds that print alike are listed once, after rounding (476.6
+    /// and 477.4 differ by more than half a km/h yet both print as 477).
+    #[test]
+    fn refined_speeds_are_listed_once_as_printed() {
+        let list = refined_speeds_text(&[477.4, 236.45, 476.6, 236.4, 505.0, 235.0]);
+        assert_eq!(list, ["235", "236", "477", "505"]);
+    }
 
     #[test]
     fn a_failing_utilization_never_reads_as_one() {

@@ -19,8 +19,10 @@ pub fn render(doc: &CheckDocument) -> String {
         } else {
             let mut st = TestCaseStatus::non_success(NonSuccessKind::Failure);
             st.set_message(format!(
-                "{}: utilization {:.3} > 1 ({})",
-                c.id, c.utilization, c.detail
+                "{}: utilization {} > 1 ({})",
+                c.id,
+                crate::units::format_utilization(c.utilization),
+                c.detail
             ));
             st.set_type("limit exceeded");
             st

@@ -244,7 +244,14 @@ fn sweep_plot(design: &Design, a: &Analysis, findings: &[Finding]) -> SweepPlot 
         true,
     );
     let marks = measured_marks(design, a);
+    let daf_peak = daf_peak(design, a);
+    let daf_used_by = findings
+        .iter()
+        .find(|f| f.kind == crate::rules::Kind::DynamicFactorEnvelope)
+        .map(|f| f.id.clone());
     SweepPlot {
+        daf_peak,
+        daf_used_by,
         speeds_kmh: a.speeds.iter().map(|v| ms_to_kmh(*v)).collect(),
         points,
         daf_limit: limit(Figure::Daf),
@@ -268,6 +275,32 @@ fn sweep_plot(design: &Design, a: &Analysis, findings: &[Finding]) -> SweepPlot 
         measured_deflection_mm: marks.deflection_mm,
         measured_acceleration_m_s2: marks.acceleration,
     }
+}
+
+/// The largest DAF over every swept speed, evaluation point and train (the first wins a tie).
+fn daf_peak(design: &Design, a: &Analysis) -> Option<DafPeak> {
+    let mut best: Option<(f64, usize, usize, usize)> = None;
+    for i in 0..a.speeds.len() {
+        for j in 0..design.points.len() {
+            let (t, v) = a.envelope(i, j, |r| r.daf);
+            if v.is_finite() && best.is_none_or(|b| v > b.0) {
+                best = Some((v, t, i, j));
+            }
+        }
+    }
+    let (value, t, i, j) = best?;
+    Some(DafPeak {
+        point: j,
+        speed_index: i,
+        speed_kmh: ms_to_kmh(a.speeds[i]),
+        value,
+        text: crate::units::format_value(value),
+        train: a
+            .trains
+            .get(t)
+            .map(|tr| tr.name.clone())
+            .unwrap_or_default(),
+    })
 }
 
 struct Marks {
@@ -356,38 +389,131 @@ fn governing_train(design: &Design, findings: &[Finding]) -> (Option<String>, Op
 }
 
 /// The time histories at the governing speed: `governing` when the caller computed the
-/// passage of the governing check, else the speed of the largest dynamic deflection of the
-/// sweep; at the point where the deflection is largest.
-fn history_plot(design: &Design, a: &Analysis, governing: Option<&Passage>) -> Option<HistoryPlot> {
+/// passage of the governing check (`rules::governing_case`), else the speed of the largest
+/// dynamic deflection of the sweep; at the governing check's point when it names one, else
+/// where the deflection is largest. Beside the dynamic deflection, the exact quasi-static
+/// crawl of the same train at the same point and head positions
+/// (`dynamics::static_deflection_crawl`), its peak (`dynamics::static_deflection_envelope`),
+/// and the times the head enters and the tail leaves the bridge.
+fn history_plot(
+    design: &Design,
+    a: &Analysis,
+    findings: &[Finding],
+    governing: Option<&Passage>,
+) -> Option<HistoryPlot> {
     // The caller names the train of a passage it computed; the fallback names its own.
-    let (best, train): (&Passage, Option<String>) = match governing {
-        Some(p) => (p, None),
+    let check = governing.and(crate::rules::governing_finding(findings));
+    let (best, t, train): (&Passage, usize, Option<String>) = match governing {
+        Some(p) => {
+            let (_, t) = crate::rules::governing_case(design, findings).unwrap_or((p.speed, 0));
+            (p, t, None)
+        }
         None => {
-            let t = a
-                .trains
-                .iter()
-                .max_by(|x, y| peak(&x.sweep.governing).total_cmp(&peak(&y.sweep.governing)))?;
-            let name = (a.trains.len() > 1).then(|| t.name.clone());
-            (&t.sweep.governing, name)
+            let t = (0..a.trains.len()).max_by(|&x, &y| {
+                peak(&a.trains[x].sweep.governing).total_cmp(&peak(&a.trains[y].sweep.governing))
+            })?;
+            let name = (a.trains.len() > 1).then(|| a.trains[t].name.clone());
+            (&a.trains[t].sweep.governing, t, name)
         }
     };
-    let j = (0..best.peaks.len()).max_by(|&p, &q| {
+    let largest = (0..best.peaks.len()).max_by(|&p, &q| {
         best.peaks[p]
             .max_deflection
             .total_cmp(&best.peaks[q].max_deflection)
     })?;
+    let named = check
+        .and_then(|f| f.governing.point.as_ref())
+        .and_then(|label| design.points.iter().position(|p| &p.label == label))
+        .filter(|&j| j < best.peaks.len());
+    let j = named.unwrap_or(largest);
+    // The engine counts deflection positive downward; the figure draws downward negative.
+    let deflection_mm: Vec<f64> = best.deflection[j].iter().map(|w| -w * 1e3).collect();
+    let acceleration_m_s2 = best.acceleration[j].clone();
+    let pk = &best.peaks[j];
+    let v = best.speed;
+    let beam = &design.bridge.beam;
+    let load = design.trains.get(t).map(|tr| &tr.load);
+    let x = design.points.get(j).map_or(pk.x, |p| p.x);
+    let heads: Vec<f64> = best.times.iter().map(|t| v * t).collect();
+    let crawl =
+        load.and_then(|l| crate::dynamics::static_deflection_crawl(beam, l, x, &heads).ok());
+    let static_head = load
+        .and_then(|l| crate::dynamics::static_deflection_envelope(beam, l, &[x]).ok())
+        .and_then(|e| e.first().copied());
+    let mm = |v: f64| format!("{}\u{a0}mm", crate::units::format_value(v));
+    let s = |t: f64| format!("{}\u{a0}s", format_sig(t, 4));
+    // The sign a peak has in the drawn record: that of the sample nearest its time.
+    let sign_at = |y: &[f64], time: f64| -> f64 {
+        let k = (0..best.times.len())
+            .min_by(|&a, &b| {
+                (best.times[a] - time)
+                    .abs()
+                    .total_cmp(&(best.times[b] - time).abs())
+            })
+            .unwrap_or(0);
+        if y.get(k).copied().unwrap_or(1.0) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        }
+    };
+    let deflection_peak = pk.max_deflection.is_finite().then(|| HistoryPeak {
+        value: sign_at(&deflection_mm, pk.max_deflection_time) * pk.max_deflection * 1e3,
+        time_s: pk.max_deflection_time,
+        text: mm(pk.max_deflection * 1e3),
+        time_text: s(pk.max_deflection_time),
+    });
+    let acceleration_peak = pk.max_acceleration.is_finite().then(|| HistoryPeak {
+        value: sign_at(&acceleration_m_s2, pk.max_acceleration_time) * pk.max_acceleration,
+        time_s: pk.max_acceleration_time,
+        text: format!(
+            "{}\u{a0}m/s²",
+            crate::units::format_value(pk.max_acceleration)
+        ),
+        time_text: s(pk.max_acceleration_time),
+    });
+    let static_peak = static_head
+        .filter(|e| e.max_deflection.is_finite() && e.max_deflection > 0.0 && v > 0.0)
+        .map(|e| {
+            let time = e.head_position / v;
+            HistoryPeak {
+                // Drawn downward negative, as the records.
+                value: -e.signed_deflection * 1e3,
+                time_s: time,
+                // The check's number: the sweep's exact static peak at this point.
+                text: mm(pk.static_deflection * 1e3),
+                time_text: s(time),
+            }
+        });
+    let daf_text = if static_peak.is_some() && pk.static_deflection > 0.0 {
+        crate::units::format_value(pk.daf)
+    } else {
+        String::new()
+    };
+    let exit = load.map(|l| (beam.length() + l.length()) / v);
+    let on_point = check.filter(|_| named.is_some());
     Some(HistoryPlot {
-        speed_kmh: ms_to_kmh(best.speed),
+        speed_kmh: ms_to_kmh(v),
         point_label: design
             .points
             .get(j)
             .map(|p| p.label.clone())
             .unwrap_or_default(),
         time_s: best.times.clone(),
-        // The engine counts deflection positive downward; the figure draws downward negative.
-        deflection_mm: best.deflection[j].iter().map(|w| -w * 1e3).collect(),
-        acceleration_m_s2: best.acceleration[j].clone(),
+        deflection_mm,
+        acceleration_m_s2,
         train,
+        static_deflection_mm: crawl
+            .map(|c| c.iter().map(|w| -w * 1e3).collect())
+            .unwrap_or_default(),
+        entry_s: load.map(|_| 0.0),
+        exit_s: exit.filter(|e| e.is_finite()),
+        deflection_peak,
+        static_peak,
+        acceleration_peak,
+        daf_text,
+        check: on_point.map(|f| f.id.clone()),
+        check_is_daf: on_point.is_some_and(|f| f.kind.figure() == Some(Figure::Daf)),
     })
 }
 
@@ -427,7 +553,8 @@ fn mode_plot(design: &Design, a: &Analysis) -> ModeShapePlot {
             let x_m: Vec<f64> = (0..=n).map(|k| total * k as f64 / n as f64).collect();
             let raw: Vec<f64> = x_m.iter().map(|&x| a.modes.shape(m, x)).collect();
             let max = raw.iter().fold(0.0_f64, |acc, v| acc.max(v.abs()));
-            // Sign: the first span's deflection upward where it is largest, for a stable figure.
+            // Sign: the largest ordinate positive, that is downward (the engine's w and φ are
+            // positive downward, the direction of the load), for a stable figure.
             let k = raw.iter().position(|v| v.abs() == max).unwrap_or(0);
             let sign = if raw[k] < 0.0 { -1.0 } else { 1.0 };
             ModeShape {
@@ -771,7 +898,7 @@ pub fn build(
         }),
         plots: PlotData {
             sweep: sweep_plot(design, analysis, findings),
-            history: history_plot(design, analysis, governing),
+            history: history_plot(design, analysis, findings, governing),
             resonance: resonance_plot(design, analysis),
             modes: mode_plot(design, analysis),
             measured_histories: vec![],
@@ -808,7 +935,177 @@ pub fn build(
         row: row_view(design, analysis),
         // Set by the caller from the outcome's comparison (see [`load_effects`]).
         load_effects: None,
+        model: Some(model_sketch(design)),
+        axles: axle_diagrams(design),
     }
+}
+
+// ---- model sketch and axle diagrams
+
+/// `v` to four significant digits, large and small magnitudes as "1.234 × 10¹¹" (no "e").
+fn sci(v: f64) -> String {
+    let s = format_sig(v, 4);
+    let Some((m, e)) = s.split_once('e') else {
+        return s;
+    };
+    let sup: String = e
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            '9' => '⁹',
+            other => other,
+        })
+        .collect();
+    format!("{m} × 10{sup}")
+}
+
+/// The model as analysed: every girder's spans with EI and mass (EI marked where it was
+/// derived from the given f1, as the inputs table marks it), supports, evaluation points,
+/// and the girders and joints of a row.
+fn model_sketch(design: &Design) -> ModelSketch {
+    let row = &design.bridge.row;
+    let starts = row.starts();
+    let many = row.girders.len() > 1;
+    let nb = crate::units::NBSP;
+    let mut spans = vec![];
+    let mut supports_m = vec![];
+    for (g, (girder, start)) in row.girders.iter().zip(&starts).enumerate() {
+        // EI derived from f1: the inputs say so ("bridge.ei (derived from f1)" for every
+        // girder, or a girder's own path in a row).
+        let derived = design.inputs.iter().any(|r| {
+            r.path.contains("(derived from f1)")
+                && (!r.path.contains("girders[") || r.path.contains(&format!("girders[{g}]")))
+        });
+        let sup = girder.beam.supports();
+        supports_m.extend(sup.iter().map(|x| start + x));
+        for (k, sp) in girder.beam.spans.iter().enumerate() {
+            spans.push(SketchSpan {
+                label: if many {
+                    format!("girder {}, span {}", g + 1, k + 1)
+                } else {
+                    format!("span {}", k + 1)
+                },
+                start_m: start + sup[k],
+                length_m: sp.length,
+                length_text: format!("{}{nb}m", format_sig(sp.length, 5)),
+                ei_text: format!("{}{nb}N·m²", sci(sp.ei)),
+                mass_text: format!("{}{nb}kg/m", sci(sp.mass)),
+                ei_derived: derived,
+            });
+        }
+    }
+    let girders = if many {
+        row.girders
+            .iter()
+            .zip(&starts)
+            .enumerate()
+            .map(|(g, (girder, start))| SketchGirder {
+                label: format!("girder {}", g + 1),
+                start_m: *start,
+                length_m: girder.beam.length(),
+            })
+            .collect()
+    } else {
+        vec![]
+    };
+    let joints_m = row
+        .girders
+        .iter()
+        .zip(&starts)
+        .take(row.girders.len().saturating_sub(1))
+        .map(|(girder, start)| start + girder.beam.length() + 0.5 * girder.gap_after)
+        .collect();
+    ModelSketch {
+        spans,
+        supports_m,
+        points: design
+            .points
+            .iter()
+            .map(|p| SketchPoint {
+                label: p.label.clone(),
+                x_m: p.x,
+            })
+            .collect(),
+        girders,
+        joints_m,
+        supports_note: "Supports restrain the vertical deflection only (the beam rotates freely over each and carries no axial force): drawn pinned at the left end of each girder and as rollers elsewhere.".into(),
+    }
+}
+
+/// Each train's loads for its axle diagram (kN, kN/m, m behind the head).
+fn axle_diagrams(design: &Design) -> Vec<AxleDiagram> {
+    let nb = crate::units::NBSP;
+    design
+        .trains
+        .iter()
+        .map(|t| {
+            let l = &t.load;
+            let (lo, hi) = l.forces.iter().fold((f64::INFINITY, 0.0_f64), |(a, b), p| {
+                (a.min(p.force), b.max(p.force))
+            });
+            let mut parts = vec![];
+            if !l.forces.is_empty() {
+                let range = if format_sig(lo / 1e3, 4) == format_sig(hi / 1e3, 4) {
+                    format!("{}{nb}kN each", format_sig(hi / 1e3, 4))
+                } else {
+                    format!(
+                        "{}{nb}kN to {}{nb}kN",
+                        format_sig(lo / 1e3, 4),
+                        format_sig(hi / 1e3, 4)
+                    )
+                };
+                parts.push(format!("{} forces, {range}", l.forces.len()));
+            }
+            if !l.patches.is_empty() {
+                let q = l
+                    .patches
+                    .iter()
+                    .map(|p| p.intensity)
+                    .fold(0.0_f64, f64::max);
+                parts.push(format!(
+                    "{} uniform patches, up to {}{nb}kN/m",
+                    l.patches.len(),
+                    format_sig(q / 1e3, 4)
+                ));
+            }
+            parts.push(format!(
+                "{}{nb}kN in all",
+                format_sig(l.total_force() / 1e3, 5)
+            ));
+            parts.push(format!("{}{nb}m long", format_sig(l.length(), 5)));
+            AxleDiagram {
+                train: l.name.clone(),
+                forces: l
+                    .forces
+                    .iter()
+                    .map(|p| AxleForce {
+                        offset_m: p.offset,
+                        force_kn: p.force / 1e3,
+                    })
+                    .collect(),
+                patches: l
+                    .patches
+                    .iter()
+                    .map(|p| AxlePatch {
+                        offset_m: p.offset,
+                        length_m: p.length,
+                        intensity_kn_m: p.intensity / 1e3,
+                    })
+                    .collect(),
+                length_m: l.length(),
+                summary: parts.join(", "),
+            }
+        })
+        .collect()
 }
 
 /// The 6.4.6.5(3) comparison along the deck, re-shaped for display: series in kN·m and kN,

@@ -13,7 +13,7 @@ use super::view::{fmt_fixed, fmt_utilization};
 use crate::analysis::{Analysis, Metric};
 use crate::format::compare::CompareDocument;
 use crate::rules::{Figure, Kind};
-use crate::units::ms_to_kmh;
+use crate::units::{keep_units_on_line, ms_to_kmh};
 
 /// The built-in HTML template of the comparison.
 pub const HTML_TEMPLATE: &str = templates::COMPARE_HTML;
@@ -137,7 +137,11 @@ impl CompareView {
                 } else {
                     r.remove(0).trim().to_string()
                 };
-                CompareRow { label, cells: r }
+                // A number and its unit never split across lines, as in the design report.
+                CompareRow {
+                    label: keep_units_on_line(&label),
+                    cells: r.iter().map(|c| keep_units_on_line(c)).collect(),
+                }
             })
             .collect();
         let mut check_codes: Vec<String> = vec![];
@@ -233,7 +237,7 @@ fn context<'a>(view: &'a CompareView, figures: Option<&'a CompareFigures>) -> Co
         figures,
         passed: view.status == "PASS",
         n_fail: view.designs.len() - view.n_pass,
-        limits: limits.join(", "),
+        limits: keep_units_on_line(&limits.join(", ")),
         style: if figures.is_some() {
             templates::STYLE
         } else {

@@ -1,6 +1,7 @@
 //! What the HTML and the PDF templates of the design report share beyond the view: the check
 //! rows with their utilization bars, the pass/fail counts, the resonance range and the figure
-//! captions' additions. Display shaping only.
+//! captions (the DAF figure's lead, the time history's with its DAF, the mode shapes' sign
+//! convention) and their additions. Display shaping only.
 
 use serde::Serialize;
 
@@ -26,6 +27,93 @@ pub(super) struct Captions {
     pub daf: String,
     pub acceleration: String,
     pub deflection: String,
+    /// The DAF figure's first sentence: what the figure draws (the limit only when the rule
+    /// set has one).
+    pub daf_lead: String,
+    /// The time history's caption: what is drawn and the DAF read off it, with the numbers of
+    /// the check that governs there (empty without a history).
+    pub history: String,
+    /// The mode shapes' caption with their normalisation and sign convention.
+    pub modes: String,
+}
+
+/// The DAF figure's first sentence and, without a DAF limit, what the ring marks and where
+/// the rule set uses the dynamic factor instead.
+fn daf_lead(view: &ReportView) -> String {
+    let s = &view.plots.sweep;
+    let eta = "top axis: frequency ratio η = v / (l f1).";
+    if s.daf_limit.is_some() {
+        return format!(
+            "Dynamic amplification factor against speed at each evaluation point, with the limit, the design speed and the governing case; {eta}"
+        );
+    }
+    let ring = match &s.daf_peak {
+        Some(p) => format!(
+            " The ring marks the largest DAF of the sweep: {} at {} km/h, train {}, at {}.",
+            p.text,
+            fmt_fixed(p.speed_kmh, 0),
+            p.train,
+            s.points.get(p.point).map_or("", |x| x.label.as_str())
+        ),
+        None => String::new(),
+    };
+    let used = match &s.daf_used_by {
+        Some(code) => format!(
+            " The dynamic factor is used in check {code}, the EN 1991-2:2003 6.4.6.5(3) comparison of load effects, as φ'dyn = DAF − 1 in the trains' side (1 + φ'dyn + φ''/2) × their static effect."
+        ),
+        None => String::new(),
+    };
+    crate::units::keep_units_on_line(&format!(
+        "Dynamic amplification factor against speed at each evaluation point, with the design speed; {eta} The rule set has no DAF limit, so no limit line is drawn.{ring}{used}"
+    ))
+}
+
+/// The time history's caption.
+fn history_caption(view: &ReportView) -> String {
+    let Some(h) = &view.plots.history else {
+        return String::new();
+    };
+    let mut out = format!(
+        "Deflection and acceleration time histories at {}, at the governing speed {} km/h",
+        h.point_label,
+        fmt_fixed(h.speed_kmh, 0)
+    );
+    if let Some(t) = &h.train {
+        out.push_str(&format!(", train {t}"));
+    }
+    out.push_str(". Deflection downward negative.");
+    if !h.static_deflection_mm.is_empty() {
+        out.push_str(" Solid: the dynamic deflection; dashed black: the static deflection of the same train crawling (exact statics), at the same head positions.");
+    }
+    if let (Some(a), Some(b)) = (h.entry_s, h.exit_s) {
+        out.push_str(&format!(
+            " Grey dashed verticals: the head of the train enters the bridge (t = {} s) and its tail leaves it (t = {} s).",
+            crate::units::format_sig(a, 4),
+            crate::units::format_sig(b, 4)
+        ));
+    }
+    if let (Some(d), Some(st)) = (&h.deflection_peak, &h.static_peak)
+        && !h.daf_text.is_empty()
+    {
+        out.push_str(&format!(
+            " DAF = dynamic peak / static peak = {} / {} = {}",
+            d.text, st.text, h.daf_text
+        ));
+        match (&h.check, h.check_is_daf) {
+            (Some(code), true) => out.push_str(&format!(", the value of check {code}.")),
+            (Some(code), false) => out.push_str(&format!(
+                " at this point and speed (check {code} governs here; its working gives its numbers)."
+            )),
+            (None, _) => out.push_str(" at this point and speed."),
+        }
+    }
+    crate::units::keep_units_on_line(&out)
+}
+
+/// The mode shapes' caption: the normalisation and sign the view's shapes carry
+/// (`report::build`), and the direction the figure draws.
+fn modes_caption() -> String {
+    "First mode shapes of the beam. Each shape φ_n(x) is scaled to max |φ_n| = 1 and signed so that its largest ordinate points downward, the direction of the load (a mode's sign is arbitrary); drawn as the beam deflects: downward, the direction of the load, is down (negative ordinate).".to_string()
 }
 
 fn names(n: usize) -> String {
@@ -77,6 +165,9 @@ fn measured_note(m: &[MeasuredMark], what: &str) -> String {
 pub(super) fn captions(view: &ReportView) -> Captions {
     let s = &view.plots.sweep;
     Captions {
+        daf_lead: daf_lead(view),
+        history: history_caption(view),
+        modes: modes_caption(),
         daf: format!(
             "{}{}",
             train_note(view, s.daf_trains.as_ref()),

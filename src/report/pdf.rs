@@ -75,6 +75,11 @@ pub fn render_with_template(
         figures.push(("load-moment", m));
         figures.push(("load-shear", v));
     }
+    for (k, svg) in [("model", &plots.model), ("axles", &plots.axles)] {
+        if let Some(svg) = svg {
+            figures.push((k, svg));
+        }
+    }
     let keys: Vec<String> = (0..plots.measured_histories.len())
         .map(|i| format!("measured-history-{i}"))
         .collect();

@@ -11,7 +11,7 @@ use super::plots;
 use super::templates;
 use super::view::fmt_utilization;
 use crate::format::compare::StudyDocument;
-use crate::units::format_sig;
+use crate::units::{format_sig, keep_units_on_line};
 
 /// The built-in HTML template of the study.
 pub const HTML_TEMPLATE: &str = templates::STUDY_HTML;
@@ -83,7 +83,7 @@ impl StudyView {
                 status: r.status.to_uppercase(),
             })
             .collect();
-        let governs = doc
+        let governs: Vec<String> = doc
             .governs
             .iter()
             .map(|g| {
@@ -107,7 +107,7 @@ impl StudyView {
                     .collect()
             })
             .collect();
-        let first_failure = utilizations
+        let first_failure: Vec<String> = utilizations
             .iter()
             .map(|u| {
                 match doc
@@ -132,8 +132,15 @@ impl StudyView {
             guideway_version: doc.guideway_version.clone(),
             check_ids: doc.check_ids.clone(),
             rows,
-            governs,
-            first_failure,
+            // A number and its unit never split across lines, as in the design report.
+            governs: governs
+                .iter()
+                .map(|g: &String| keep_units_on_line(g))
+                .collect(),
+            first_failure: first_failure
+                .iter()
+                .map(|f: &String| keep_units_on_line(f))
+                .collect(),
             spans_m: doc.rows.iter().map(|r| r.span_m).collect(),
             utilizations,
         }

@@ -54,6 +54,96 @@ pub struct ReportView {
     /// The EN 1991-2:2003 6.4.6.5(3) comparison along the deck, when a check made it.
     #[serde(default)]
     pub load_effects: Option<LoadEffectsView>,
+    // ---- model sketch and axle diagrams (added fields; older views lack them)
+    /// The model as analysed: spans, supports, evaluation points, section properties per
+    /// span, girders and joints of a row.
+    #[serde(default)]
+    pub model: Option<ModelSketch>,
+    /// One axle diagram per train, in design order.
+    #[serde(default)]
+    pub axles: Vec<AxleDiagram>,
+}
+
+/// The beam as the analysis models it, for the model sketch.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelSketch {
+    /// Every span of every girder, in order along the bridge.
+    pub spans: Vec<SketchSpan>,
+    /// Support positions, m from the start of the bridge (the first girder's left end).
+    pub supports_m: Vec<f64>,
+    /// The evaluation points.
+    pub points: Vec<SketchPoint>,
+    /// The girders of a row (empty for a single girder).
+    pub girders: Vec<SketchGirder>,
+    /// The joints between girders, m (empty for a single girder).
+    pub joints_m: Vec<f64>,
+    /// What the support symbols mean, as displayed.
+    pub supports_note: String,
+}
+
+/// One span of the sketch with its section properties.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SketchSpan {
+    /// "span 1" (or "girder 2, span 1" in a row).
+    pub label: String,
+    /// Left support, m.
+    pub start_m: f64,
+    pub length_m: f64,
+    /// The length as displayed, with its unit: "25 m".
+    pub length_text: String,
+    /// EI as displayed, with its unit: "1.234 × 10¹¹ N·m²".
+    pub ei_text: String,
+    /// Mass per length as displayed, with its unit: "18 000 kg/m".
+    pub mass_text: String,
+    /// EI was derived from the given f1, not given.
+    pub ei_derived: bool,
+}
+
+/// An evaluation point of the sketch.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SketchPoint {
+    pub label: String,
+    pub x_m: f64,
+}
+
+/// A girder of a row in the sketch.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SketchGirder {
+    /// "girder 1".
+    pub label: String,
+    pub start_m: f64,
+    pub length_m: f64,
+}
+
+/// The loads of one train for its axle diagram: positions behind the head and magnitudes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AxleDiagram {
+    /// Train name (user text).
+    pub train: String,
+    /// Concentrated forces: distance behind the head, m, and force, kN (downward positive).
+    pub forces: Vec<AxleForce>,
+    /// Uniform patches: from, length (m) and intensity (kN/m).
+    pub patches: Vec<AxlePatch>,
+    /// The train's length, m (first to last load).
+    pub length_m: f64,
+    /// One line about the train, as displayed: "26 forces, 170 kN to 195 kN, 4 420 kN in all,
+    /// 386.5 m long".
+    pub summary: String,
+}
+
+/// One concentrated force of an axle diagram.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AxleForce {
+    pub offset_m: f64,
+    pub force_kn: f64,
+}
+
+/// One uniform patch of an axle diagram.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AxlePatch {
+    pub offset_m: f64,
+    pub length_m: f64,
+    pub intensity_kn_m: f64,
 }
 
 /// The results tables. Each covers the quantities swept at every evaluation point: DAF, peak
@@ -483,6 +573,15 @@ pub struct SweepPlot {
     /// point and speed.
     #[serde(default)]
     pub measured_daf: Vec<MeasuredMark>,
+    // ---- DAF figure without a DAF check (added fields; older views lack them)
+    /// The largest DAF of the sweep over every speed, point and train: ringed on the DAF figure
+    /// when no check draws its governing case there (a rule set without a DAF limit).
+    #[serde(default)]
+    pub daf_peak: Option<DafPeak>,
+    /// The check in which the rule set uses the dynamic factor when it has no DAF limit
+    /// (EN 1991-2:2003 6.4.6.5(3) comparison of load effects), e.g. "EN-PHI".
+    #[serde(default)]
+    pub daf_used_by: Option<String>,
     /// Measured peak deflections, mm.
     #[serde(default)]
     pub measured_deflection_mm: Vec<MeasuredMark>,
@@ -515,6 +614,23 @@ pub struct TrainCurve {
     pub values: Vec<f64>,
     /// The largest value of the curve.
     pub peak: f64,
+}
+
+/// The largest DAF of the sweep, where it occurs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DafPeak {
+    /// Index into `SweepPlot::points`.
+    pub point: usize,
+    /// Index into `SweepPlot::speeds_kmh`.
+    pub speed_index: usize,
+    /// The speed, km/h.
+    pub speed_kmh: f64,
+    /// The DAF.
+    pub value: f64,
+    /// The DAF as displayed.
+    pub text: String,
+    /// The train that gives it (user text).
+    pub train: String,
 }
 
 /// A measured value drawn as a marker on a speed plot.
@@ -598,6 +714,51 @@ pub struct HistoryPlot {
     /// With several trains: the train whose passage this is.
     #[serde(default)]
     pub train: Option<String>,
+    // ---- time history: crawl curve, peaks, entry and exit (added fields; older views lack them)
+    /// The exact quasi-static deflection of the same train crawling, at the same point and the
+    /// same head positions (head = v t), mm, in the sign of `deflection_mm`; empty when not
+    /// computed.
+    #[serde(default)]
+    pub static_deflection_mm: Vec<f64>,
+    /// Time the head of the train enters the bridge, s (0).
+    #[serde(default)]
+    pub entry_s: Option<f64>,
+    /// Time the tail of the train leaves the bridge, s: (bridge length + train length) / v.
+    #[serde(default)]
+    pub exit_s: Option<f64>,
+    /// The peak |dynamic deflection| of the passage at the point, as drawn.
+    #[serde(default)]
+    pub deflection_peak: Option<HistoryPeak>,
+    /// The peak |static deflection| of the crawl at the point, as drawn.
+    #[serde(default)]
+    pub static_peak: Option<HistoryPeak>,
+    /// The peak |acceleration| of the passage at the point.
+    #[serde(default)]
+    pub acceleration_peak: Option<HistoryPeak>,
+    /// DAF = peak dynamic / peak static deflection at the point, as displayed (empty without
+    /// a static peak).
+    #[serde(default)]
+    pub daf_text: String,
+    /// The check whose governing case this passage is, with its code (e.g. "SHM-DAF"), when
+    /// it governs at this point: the numbers above are then that check's.
+    #[serde(default)]
+    pub check: Option<String>,
+    /// True when `check` is a DAF check (the DAF in the caption is its value).
+    #[serde(default)]
+    pub check_is_daf: bool,
+}
+
+/// A marked peak of a time history.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HistoryPeak {
+    /// The value as drawn (signed), in the panel's unit.
+    pub value: f64,
+    /// Its time, s.
+    pub time_s: f64,
+    /// |value| as displayed, with its unit, e.g. "12.34 mm".
+    pub text: String,
+    /// Its time as displayed, with its unit, e.g. "0.4123 s".
+    pub time_text: String,
 }
 
 /// Resonance diagram input.
@@ -643,7 +804,8 @@ pub struct ModeShape {
     pub frequency_hz: f64,
     /// Positions in m.
     pub x_m: Vec<f64>,
-    /// Shape normalized to max |shape| = 1, one value per position.
+    /// Shape normalized to max |shape| = 1, one value per position, positive downward (the
+    /// direction of the load), signed so that the largest ordinate is positive.
     pub shape: Vec<f64>,
 }
 

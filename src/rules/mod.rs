@@ -7,7 +7,9 @@ pub mod evaluate;
 pub mod kinds;
 pub mod schema;
 
-pub use evaluate::{Finding, Governing, Outcome, Status, WorkingLine, evaluate, governing_case};
+pub use evaluate::{
+    Finding, Governing, Outcome, Status, WorkingLine, evaluate, governing_case, governing_finding,
+};
 pub use kinds::{Figure, Kind, KindSpec};
 pub use schema::{Check, CheckKind, RuleNeeds, RuleSet, parse_rules};
 

@@ -179,10 +179,13 @@ fn the_span_study_writes_html_and_pdf_with_every_span_and_check() {
         );
         let line = format!("{check} from {from} m to {to} m");
         let single = format!("{check} at {from} m");
+        // Each number and its unit kept together by a no-break space, as in the report.
+        let nb = |s: &str| s.replace(" m", "\u{a0}m");
         assert!(
-            html.contains(&line) || html.contains(&single),
-            "HTML lacks the governing range {line}"
+            html.contains(&nb(&line)) || html.contains(&nb(&single)),
+            "HTML lacks the governing range {line} (number and unit on one line)"
         );
+        let text = text.replace('\u{a0}', " ");
         assert!(
             text.contains(&line) || text.contains(&single),
             "PDF lacks the governing range {line}"

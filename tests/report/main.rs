@@ -7,6 +7,7 @@ mod support;
 mod browser;
 mod cli;
 mod compare;
+mod figures;
 mod girder_row;
 mod html;
 mod pdf;

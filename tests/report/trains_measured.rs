@@ -111,7 +111,7 @@ fn several_trains_name_the_governing_train_and_the_drawn_trains() {
         );
     }
     // The time-history figure names whose passage it shows.
-    assert!(html.contains("at the governing speed, train HSLM-A"));
+    assert!(html.contains("at the governing speed ") && html.contains("km/h, train HSLM-A"));
     let fourth = &peaks[3].0;
     assert!(!html.contains(&format!("{fourth} at span1-mid")));
     // The EN 1991-2:2003 6.4.6.5(3) comparison along the deck (its own block, two figures and
@@ -250,8 +250,8 @@ fn measured_history_is_overlaid_on_the_computed_one() {
     );
     assert_eq!(
         html.matches("<svg").count(),
-        7,
-        "six figures and the overlay"
+        9,
+        "six figures, the overlay, the model sketch and the axle diagram"
     );
 }
 

@@ -6,11 +6,13 @@
 //! setup every figure uses; `speed`, `history`, `resonance`, `modes`, `row` and `identify` draw
 //! the figures of their name, `trains` the small multiples (one small chart per train), `study`
 //! the span study's utilization against span length, `load_effects` the 6.4.6.5(3) envelopes
-//! along the deck. Nothing here reaches back to the renderers.
+//! along the deck, `model` the model sketch and the trains' axle diagrams. Nothing here
+//! reaches back to the renderers.
 
 mod history;
 mod identify;
 mod load_effects;
+mod model;
 mod modes;
 mod resonance;
 mod row;
@@ -67,6 +69,10 @@ pub struct Plots {
     /// comparison.
     pub load_moment: Option<String>,
     pub load_shear: Option<String>,
+    /// The model sketch (spans, supports, evaluation points, section properties).
+    pub model: Option<String>,
+    /// One axle diagram per train (small multiples), when the view has trains.
+    pub axles: Option<String>,
 }
 
 /// Draws every figure of `view`.
@@ -151,6 +157,7 @@ pub fn draw_all(view: &ReportView) -> Result<Plots, ReportError> {
                 limit: s.daf_limit,
                 limit_label: "DAF limit",
                 governing: s.daf_governing.as_ref(),
+                largest: s.daf_peak.as_ref(),
                 value_fmt: |v| fmt_fixed(v, 3),
                 floor_one: true,
                 trains: s.daf_trains.as_ref(),
@@ -166,6 +173,7 @@ pub fn draw_all(view: &ReportView) -> Result<Plots, ReportError> {
                 limit: s.acceleration_limit_m_s2,
                 limit_label: "acceleration limit",
                 governing: s.acceleration_governing.as_ref(),
+                largest: None,
                 value_fmt: |v| format!("{} m/s²", fmt_fixed(v, 2)),
                 floor_one: false,
                 trains: s.acceleration_trains.as_ref(),
@@ -181,6 +189,7 @@ pub fn draw_all(view: &ReportView) -> Result<Plots, ReportError> {
                 limit: s.deflection_limit_mm,
                 limit_label: "deflection limit",
                 governing: s.deflection_governing.as_ref(),
+                largest: None,
                 value_fmt: |v| format!("{} mm", fmt_fixed(v, 2)),
                 floor_one: false,
                 trains: s.deflection_trains.as_ref(),
@@ -209,6 +218,12 @@ pub fn draw_all(view: &ReportView) -> Result<Plots, ReportError> {
         load_shear: match &view.load_effects {
             Some(v) => Some(load_effects::load_effect_plot(v, "shear")?),
             None => None,
+        },
+        model: view.model.as_ref().map(model::model_plot).transpose()?,
+        axles: if view.axles.is_empty() {
+            None
+        } else {
+            Some(model::axle_plot(&view.axles)?)
         },
     })
 }
@@ -374,6 +389,129 @@ mod tests {
                 assert!(d > 60.0, "{a:?} and {b:?} too close ({d:.0})");
             }
         }
+    }
+
+    /// A rule set without a DAF limit (EN 1991-2 since EN-PHI compares load effects): no limit
+    /// line, the largest DAF ringed and labelled with value, speed and train, and the caption
+    /// says there is no limit and where the dynamic factor is used. With a limit (the stored
+    /// view's FX-DAF) the limit line and the governing ring are drawn.
+    #[test]
+    fn daf_figure_without_a_limit_rings_the_largest_daf() {
+        use crate::report::view::DafPeak;
+        let with_limit = crate::report::view::stored_fixture();
+        assert!(with_limit.plots.sweep.daf_limit.is_some());
+        let p = draw_all(&with_limit).unwrap();
+        assert!(p.daf.contains("DAF limit ") && p.daf.contains("governing: "));
+        assert!(p.daf.contains("stroke=\"#B2182B\""), "the limit line");
+        let lead = crate::report::context::captions(&with_limit).daf_lead;
+        assert!(lead.contains("with the limit") && !lead.contains("no DAF limit"));
+
+        let mut v = with_limit.clone();
+        let s = &mut v.plots.sweep;
+        s.daf_limit = None;
+        s.daf_governing = None;
+        let (i, value) = s.points[1]
+            .daf
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        s.daf_peak = Some(DafPeak {
+            point: 1,
+            speed_index: i,
+            speed_kmh: s.speeds_kmh[i],
+            value,
+            text: crate::units::format_value(value),
+            train: "HSLM-A7".into(),
+        });
+        s.daf_used_by = Some("EN-PHI".into());
+        let p = draw_all(&v).unwrap();
+        assert!(p.daf.contains("(no DAF limit in the rule set)"));
+        assert!(!p.daf.contains("stroke=\"#B2182B\""), "no limit line");
+        let label = format!(
+            "largest: {} at {} km/h, HSLM-A7",
+            crate::units::format_value(value),
+            fmt_fixed(v.plots.sweep.speeds_kmh[i], 0)
+        );
+        assert!(p.daf.contains(&label), "{label}");
+        let lead = crate::report::context::captions(&v).daf_lead;
+        assert!(lead.contains("The rule set has no DAF limit"), "{lead}");
+        assert!(
+            lead.contains("check EN-PHI") && lead.contains("6.4.6.5(3)"),
+            "{lead}"
+        );
+        assert!(lead.contains("φ'dyn = DAF − 1"), "{lead}");
+    }
+
+    /// Ten trains' lengths: the legend is drawn below the plot area (every entry's text lies
+    /// below the chart's height), one entry per length, and no two crossing labels overlap.
+    #[test]
+    fn resonance_legend_sits_outside_the_plot_with_ten_trains() {
+        let r = ResonancePlot {
+            frequencies_hz: vec![3.0, 11.8, 26.0],
+            lengths: (0..10)
+                .map(|k| CharacteristicLength {
+                    name: format!("coach length (HSLM-A{})", k + 1),
+                    length_m: 18.0 + k as f64,
+                })
+                .collect(),
+            speed_from_kmh: 100.0,
+            speed_to_kmh: 420.0,
+            harmonics: 3,
+        };
+        let svg = resonance_plot(&r).unwrap();
+        let texts: Vec<(f64, f64, String)> = svg
+            .split("<text")
+            .skip(1)
+            .filter_map(|t| {
+                let attr = |name: &str| -> Option<f64> {
+                    let k = t.find(&format!(" {name}=\""))? + name.len() + 3;
+                    t[k..].split('"').next()?.parse().ok()
+                };
+                let body = t.split('>').nth(1)?.split('<').next()?.trim().to_string();
+                Some((attr("x")?, attr("y")?, body))
+            })
+            .collect();
+        for k in 1..=10 {
+            let name = format!("coach length (HSLM-A{k}), L = ");
+            let (_, y, _) = texts
+                .iter()
+                .find(|(_, _, b)| b.starts_with(&name))
+                .unwrap_or_else(|| panic!("{name}"));
+            assert!(*y > f64::from(style::H), "{name} at y = {y}");
+        }
+        // Crossing labels: estimated boxes (7.6 px a character, 18 px high) do not overlap.
+        let labels: Vec<&(f64, f64, String)> = texts
+            .iter()
+            .filter(|(_, _, b)| b.ends_with(" km/h"))
+            .collect();
+        assert!(!labels.is_empty());
+        for (i, a) in labels.iter().enumerate() {
+            for b in &labels[i + 1..] {
+                let wa = 7.6 * a.2.chars().count() as f64;
+                let apart = (a.0 - b.0).abs() > wa.min(7.6 * b.2.chars().count() as f64)
+                    || (a.1 - b.1).abs() > 18.0;
+                assert!(apart, "{:?} and {:?} overlap", a, b);
+            }
+        }
+    }
+
+    /// The mode shapes as the view carries them: max |φ| = 1, the largest ordinate positive
+    /// (downward, the engine's sign); the caption says so and the figure draws down as down.
+    #[test]
+    fn mode_shapes_state_their_normalisation_and_sign() {
+        let v = crate::report::view::stored_fixture();
+        for m in &v.plots.modes.shapes {
+            let k = (0..m.shape.len())
+                .max_by(|&a, &b| m.shape[a].abs().total_cmp(&m.shape[b].abs()))
+                .unwrap();
+            assert!((m.shape[k] - 1.0).abs() < 1e-12, "mode {}", m.mode);
+        }
+        let c = crate::report::context::captions(&v).modes;
+        assert!(c.contains("max |φ_n| = 1") && c.contains("downward, the direction of the load"));
+        let p = draw_all(&v).unwrap();
+        assert!(p.modes.contains("(down: direction of the load)"));
     }
 
     #[test]

@@ -1,4 +1,6 @@
-//! The mode-shape figure: the first mode shapes along the bridge, supports marked.
+//! The mode-shape figure: the first mode shapes along the bridge, supports marked. The view's
+//! shapes follow the engine (positive downward, the direction of the load); the figure draws
+//! them as the beam deflects, downward down, so a positive ordinate is drawn below the axis.
 
 use plotters::prelude::*;
 
@@ -17,7 +19,7 @@ pub(super) fn mode_plot(m: &ModeShapePlot) -> Result<String, ReportError> {
             ..Axes::figure(
                 id,
                 "position along the bridge x (m)",
-                "normalized mode shape",
+                "φ_n / max |φ_n| (down: direction of the load)",
             )
         };
         let mut chart = new_chart(root, x0..x1, -1.25..1.6, &axes)?;
@@ -33,7 +35,8 @@ pub(super) fn mode_plot(m: &ModeShapePlot) -> Result<String, ReportError> {
                 .iter()
                 .zip(&s.shape)
                 .filter(|(x, y)| x.is_finite() && y.is_finite())
-                .map(|(x, y)| (*x, *y))
+                // Downward (positive in the engine) is drawn down.
+                .map(|(x, y)| (*x, -*y))
                 .collect();
             draw_line(
                 &mut chart,

@@ -72,18 +72,31 @@ pub(super) fn fmt_length(l: f64) -> String {
 }
 
 /// Natural frequencies (horizontal lines) against the passing frequency v / L of each
-/// characteristic length (lines through the origin), with the crossings v = f_n L marked.
+/// characteristic length (lines through the origin) and its multiples j v / L, with the
+/// crossings v = f_n L / j marked. The legend sits below the plot area, in two columns when it
+/// is long (ten trains' lengths), so it never covers a line; crossing labels are kept only
+/// where they collide with no other label, and the "j =" labels only for a few lengths (the
+/// table beside the figure lists every crossing).
 pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
     let id = "resonance";
-    svg(id, (W, H), |root| {
+    let usable: Vec<(usize, &crate::report::view::CharacteristicLength)> = r
+        .lengths
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.length_m.is_finite() && l.length_m > 0.0)
+        .collect();
+    let harmonics = r.harmonics.max(1);
+    let n_entries = usable.len() + 2;
+    let cols = if n_entries > 4 { 2 } else { 1 };
+    let legend_h = legend_below_height(n_entries, cols);
+    svg(id, (W, H + legend_h), |root| {
+        let (plot_area, legend_area) = root.split_vertically(H);
         let (x0, x1) = bounds([r.speed_from_kmh, r.speed_to_kmh].iter());
         let x0 = x0.min(0.0);
         let v_max = kmh_to_ms(x1);
-        let l_min = r
-            .lengths
+        let l_min = usable
             .iter()
-            .map(|l| l.length_m)
-            .filter(|l| l.is_finite() && *l > 0.0)
+            .map(|(_, l)| l.length_m)
             .fold(f64::INFINITY, f64::min);
         let f_pass_max = if l_min.is_finite() {
             v_max / l_min
@@ -100,35 +113,32 @@ pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
         // steeper multiples j v / L leave through the top.
         let y1 = (f_pass_max.max(f_top) * 1.1).max(1.0);
         let axes = Axes::figure(id, "speed v (km/h)", "frequency (Hz)");
-        let mut chart = new_chart(root, x0..x1, 0.0..y1, &axes)?;
-        for (k, l) in r.lengths.iter().enumerate() {
-            if !(l.length_m.is_finite() && l.length_m > 0.0) {
-                continue;
-            }
-            let harmonics = r.harmonics.max(1);
+        let mut chart = new_chart(&plot_area, x0..x1, 0.0..y1, &axes)?;
+        let mut entries: Vec<LegendEntry> = vec![];
+        // "j =" at the line ends reads only while the lines are few.
+        let label_j = harmonics > 1 && usable.len() <= 3;
+        for (k, l) in &usable {
             for j in 1..=harmonics {
                 // j v / L, clipped at the top of the axis so that its end can carry a label.
                 let slope = f64::from(j) * kmh_to_ms(1.0) / l.length_m;
                 let x_end = (y1 / slope).min(x1);
-                let label = if j == 1 {
-                    let js = if harmonics > 1 {
-                        format!(" (j = 1 to {harmonics})")
-                    } else {
-                        String::new()
-                    };
-                    format!("j v / L, {} L = {} m{js}", l.name, fmt_length(l.length_m))
-                } else {
-                    String::new()
-                };
-                let (st, dash) = style(k, if j == 1 { 2 } else { 1 });
+                let (st, dash) = style(*k, if j == 1 { 2 } else { 1 });
                 draw_styled(
                     &mut chart,
                     vec![(0.0, 0.0), (x_end, slope * x_end)],
                     st,
                     dash,
-                    &label,
+                    "",
                 )?;
-                if harmonics > 1 {
+                if j == 1 {
+                    entries.push(LegendEntry {
+                        label: format!("{}, L = {} m", l.name, fmt_length(l.length_m)),
+                        style: st,
+                        dash,
+                        ring: false,
+                    });
+                }
+                if label_j {
                     chart
                         .draw_series(std::iter::once(Text::new(
                             svg_text(&format!("j={j}")),
@@ -148,12 +158,7 @@ pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
             if !(f.is_finite() && f <= y1) {
                 continue;
             }
-            let label = if n == 0 {
-                "natural frequencies f_n".to_string()
-            } else {
-                String::new()
-            };
-            draw_ref_line(&mut chart, [(x0, f), (x1, f)], GREY, (16, 4), 1, &label)?;
+            draw_ref_line(&mut chart, [(x0, f), (x1, f)], GREY, (16, 4), 1, "")?;
             chart
                 .draw_series(std::iter::once(Text::new(
                     svg_text(&format!("f{} = {} Hz", n + 1, fmt_fixed(f, 2))),
@@ -165,6 +170,12 @@ pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
                 )))
                 .map_err(plot_err(id))?;
         }
+        entries.push(LegendEntry {
+            label: "natural frequencies f_n".into(),
+            style: GREY.stroke_width(1),
+            dash: (16, 4),
+            ring: false,
+        });
         let crossings = resonance_speeds(r);
         if !crossings.is_empty() {
             chart
@@ -173,25 +184,43 @@ pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
                         Circle::new((c.speed_kmh, c.frequency_hz), 6, BLACK.stroke_width(2))
                     }),
                 )
-                .map_err(plot_err(id))?
-                .label(svg_text("resonance v = f_n L / j"))
-                .legend(|(x, y)| Circle::new((x + 14, y), 5, BLACK.stroke_width(2)));
-            // Label a crossing only where it does not run into an earlier label; the table
-            // beside the figure lists them all.
-            let mut placed: Vec<(f64, f64)> = Vec::new();
-            let labelled: Vec<&ResonanceSpeed> = crossings
+                .map_err(plot_err(id))?;
+            entries.push(LegendEntry {
+                label: "resonance v = f_n L / j (labels where they fit; the table lists all)"
+                    .into(),
+                style: BLACK.stroke_width(2),
+                dash: (0, 0),
+                ring: true,
+            });
+            // Label boxes in px (estimated widths): a crossing is labelled only where its box
+            // overlaps no earlier label, no frequency label at the right edge, and stays
+            // inside the plot.
+            let (pw, ph) = (f64::from(W) - 74.0 - 36.0, f64::from(H) - 52.0 - 24.0);
+            let to_px = |v: f64, f: f64| ((v - x0) / (x1 - x0) * pw, (1.0 - f / y1) * ph);
+            let mut boxes: Vec<[f64; 4]> = r
+                .frequencies_hz
                 .iter()
-                .filter(|c| {
-                    let free = placed.iter().all(|(v, f)| {
-                        (c.speed_kmh - v).abs() > 0.11 * (x1 - x0)
-                            || (c.frequency_hz - f).abs() > 0.05 * y1
-                    });
-                    if free {
-                        placed.push((c.speed_kmh, c.frequency_hz));
-                    }
-                    free
+                .filter(|f| f.is_finite() && **f <= y1)
+                .map(|&f| {
+                    let (x, y) = to_px(x1, f);
+                    [x - 130.0, y - 18.0, x, y]
                 })
                 .collect();
+            let mut labelled: Vec<&ResonanceSpeed> = vec![];
+            for c in &crossings {
+                let (x, y) = to_px(c.speed_kmh, c.frequency_hz);
+                let text = format!("{} km/h", c.speed_text);
+                let w = 7.6 * text.chars().count() as f64;
+                let b = [x + 6.0, y - 22.0, x + 6.0 + w, y - 4.0];
+                let inside = b[2] < pw && b[1] > 0.0;
+                let free = boxes
+                    .iter()
+                    .all(|o| b[2] < o[0] || b[0] > o[2] || b[3] < o[1] || b[1] > o[3]);
+                if inside && free {
+                    boxes.push(b);
+                    labelled.push(c);
+                }
+            }
             chart
                 .draw_series(labelled.iter().map(|c| {
                     Text::new(
@@ -205,6 +234,6 @@ pub(super) fn resonance_plot(r: &ResonancePlot) -> Result<String, ReportError> {
                 }))
                 .map_err(plot_err(id))?;
         }
-        legend(&mut chart, SeriesLabelPosition::UpperLeft)
+        legend_below(&legend_area, &entries, cols)
     })
 }

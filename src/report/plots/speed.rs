@@ -6,7 +6,7 @@ use plotters::prelude::*;
 
 use super::style::*;
 use crate::report::error::ReportError;
-use crate::report::view::{GoverningMark, MeasuredMark, TrainCurves, fmt_fixed};
+use crate::report::view::{DafPeak, GoverningMark, MeasuredMark, TrainCurves, fmt_fixed};
 use crate::units::kmh_to_ms;
 
 /// What the three speed figures of a report share.
@@ -26,6 +26,9 @@ pub(super) struct SpeedSpec<'a> {
     pub limit_label: &'a str,
     pub value_fmt: fn(f64) -> String,
     pub governing: Option<&'a GoverningMark>,
+    /// Without a governing case (no check draws on the figure): the largest value of the sweep,
+    /// ringed and labelled with its value, speed and train.
+    pub largest: Option<&'a DafPeak>,
     /// DAF plots start at or below 1.
     pub floor_one: bool,
     /// Per-train curves at the governing point (several trains only).
@@ -179,6 +182,37 @@ pub(super) fn speed_plot(
                     (s.value_fmt)(y),
                     fmt_fixed(x, 0)
                 )))
+                .legend(|(x, y)| Circle::new((x + 14, y), 6, BLACK.stroke_width(2)));
+        }
+        // No check governs here (a rule set without a limit on this quantity): the largest
+        // value of the sweep is ringed instead, and labelled beside the ring.
+        if s.governing.is_none()
+            && s.limit.is_none()
+            && let Some(p) = s.largest
+            && let Some(&x) = c.speeds.get(p.speed_index)
+            && p.value.is_finite()
+        {
+            let label = format!(
+                "largest: {} at {} km/h, {}",
+                p.text,
+                fmt_fixed(x, 0),
+                p.train
+            );
+            let right_half = x > 0.5 * (x0 + x1);
+            let text = svg_text(&label);
+            let dx = if right_half {
+                -14 - 7 * text.chars().count() as i32
+            } else {
+                14
+            };
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((x, p.value))
+                        + Circle::new((0, 0), 7, BLACK.stroke_width(2))
+                        + Text::new(text, (dx, -20), font(14)),
+                ))
+                .map_err(plot_err(id))?
+                .label(svg_text(&format!("{label} (no DAF limit in the rule set)")))
                 .legend(|(x, y)| Circle::new((x + 14, y), 6, BLACK.stroke_width(2)));
         }
         legend(&mut chart, SeriesLabelPosition::UpperLeft)

@@ -1,6 +1,7 @@
 //! The figure style and the pieces every figure is built from: palette, dash patterns, font,
-//! sizes, the one chart setup (frame, axes, mesh), lines with legend entries, the legend, and
-//! [`svg_text`], through which every string drawn passes.
+//! sizes, the one chart setup (frame, axes, mesh), lines with legend entries, the legend
+//! (inside the plot, or in an area of its own below it), and [`svg_text`], through which
+//! every string drawn passes.
 
 use std::ops::Range;
 
@@ -163,6 +164,59 @@ pub(super) fn legend<'a, 'b: 'a>(
         .border_style(GREY)
         .draw()
         .map_err(plot_err("legend"))
+}
+
+/// One entry of a legend drawn outside the plot area ([`legend_below`]).
+pub(super) struct LegendEntry {
+    pub label: String,
+    pub style: ShapeStyle,
+    /// (dash, gap) px; (0, _) is solid.
+    pub dash: (u32, u32),
+    /// A ring marker instead of a line sample.
+    pub ring: bool,
+}
+
+/// Row height of a legend below a figure, SVG px.
+const LEGEND_ROW: u32 = 22;
+
+/// Height of a legend below a figure with `n` entries in `cols` columns, SVG px.
+pub(super) fn legend_below_height(n: usize, cols: usize) -> u32 {
+    10 + LEGEND_ROW * n.div_ceil(cols.max(1)) as u32
+}
+
+/// A legend in an area of its own below the plot (so that it never covers a curve): the
+/// entries in `cols` columns, row by row, each a line sample (or ring) and its label.
+pub(super) fn legend_below(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    entries: &[LegendEntry],
+    cols: usize,
+) -> Result<(), ReportError> {
+    let cols = cols.max(1);
+    let (w, _) = area.dim_in_pixel();
+    let left = 74_i32;
+    let col_w = (w as i32 - left - 12) / cols as i32;
+    for (i, e) in entries.iter().enumerate() {
+        let x = left + (i % cols) as i32 * col_w;
+        let y = 8 + (i / cols) as i32 * LEGEND_ROW as i32 + LEGEND_ROW as i32 / 2;
+        if e.ring {
+            area.draw(&Circle::new((x + 14, y), 5, e.style))
+                .map_err(plot_err("legend"))?;
+        } else if e.dash.0 == 0 {
+            area.draw(&PathElement::new(vec![(x, y), (x + 28, y)], e.style))
+                .map_err(plot_err("legend"))?;
+        } else {
+            area.draw(&DashedPathElement::new(
+                vec![(x, y), (x + 28, y)],
+                e.dash.0,
+                e.dash.1,
+                e.style,
+            ))
+            .map_err(plot_err("legend"))?;
+        }
+        area.draw(&Text::new(svg_text(&e.label), (x + 36, y - 8), font(15)))
+            .map_err(plot_err("legend"))?;
+    }
+    Ok(())
 }
 
 /// Tick labels without trailing zeros: 1.10 -> "1.1", 500.0 -> "500".

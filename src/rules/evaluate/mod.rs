@@ -679,13 +679,19 @@ fn missing(field: &str, unit: &'static str, max: bool) -> Measure {
 /// that names a speed; returns its speed (m/s) and the index of its train in `design` (the
 /// first train when the finding names none). `None` when no such finding exists.
 pub fn governing_case(design: &Design, findings: &[Finding]) -> Option<(f64, usize)> {
-    let f = findings
-        .iter()
-        .filter(|f| f.kind.metric().is_some() && f.governing.speed_kmh.is_some())
-        .max_by(|a, b| a.utilization.total_cmp(&b.utilization))?;
+    let f = governing_finding(findings)?;
     let train = match &f.governing.train {
         Some(name) => design.trains.iter().position(|t| &t.load.name == name)?,
         None => 0,
     };
     Some((kmh_to_ms(f.governing.speed_kmh?), train))
+}
+
+/// The finding behind [`governing_case`]: of the kinds that read the sweep, the one of
+/// highest utilization that names a speed.
+pub fn governing_finding(findings: &[Finding]) -> Option<&Finding> {
+    findings
+        .iter()
+        .filter(|f| f.kind.metric().is_some() && f.governing.speed_kmh.is_some())
+        .max_by(|a, b| a.utilization.total_cmp(&b.utilization))
 }
