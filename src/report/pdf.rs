@@ -76,6 +76,8 @@ pub fn render_with_template(
         figures.push(("load-shear", v));
     }
     for (k, svg) in [
+        ("model", &plots.model),
+        ("axles", &plots.axles),
         ("deck-acceleration", &plots.deck_acceleration),
         ("deck-moment", &plots.deck_moment),
         ("deck-shear", &plots.deck_shear),
