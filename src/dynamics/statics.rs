@@ -373,6 +373,10 @@ pub(crate) fn train_deflection(line: &HermiteField, train: &LoadTrain, head: f64
 
 /// Samples of the crawl curve on each of its polynomial pieces.
 const SAMPLES_PER_PIECE: usize = 16;
+/// How far before a piece's end (as a fraction of the piece) the crawl takes the piece's
+/// left-hand limit there: the curve is a polynomial on the piece, so the value differs from the
+/// limit by about this fraction of the piece's change, far below any figure reported.
+const LEFT_LIMIT: f64 = 1e-9;
 /// Candidate maxima of the sampled crawl curve refined by golden-section search.
 const REFINED_CANDIDATES: usize = 4;
 /// Refuse a crawl needing more load evaluations per point (head positions x loads) than this.
@@ -499,11 +503,18 @@ pub(crate) fn crawl_extremes(line: &HermiteField, train: &LoadTrain, len: f64) -
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * end);
     let w = |s: f64| train_deflection(line, train, s, len);
-    let mut samples: Vec<(f64, f64)> = Vec::with_capacity(cuts.len() * SAMPLES_PER_PIECE);
+    let mut samples: Vec<(f64, f64)> = Vec::with_capacity(cuts.len() * (SAMPLES_PER_PIECE + 1));
     for piece in cuts.windows(2) {
         let (a, b) = (piece[0], piece[1]);
         for k in 0..SAMPLES_PER_PIECE {
             let s = a + (b - a) * k as f64 / SAMPLES_PER_PIECE as f64;
+            samples.push((s, w(s)));
+        }
+        // The limit from the left at the piece's end: where a line jumps (a shear as a force
+        // passes its section), the value at the cut is the right-hand one, and the extreme
+        // of the other side is only approached, never sampled, from within the piece.
+        let s = b - LEFT_LIMIT * (b - a);
+        if s > a {
             samples.push((s, w(s)));
         }
     }
@@ -648,6 +659,34 @@ mod tests {
         let env = static_deflection_envelope(&beam, &train, &[l / 2.0]).unwrap();
         assert!((w[4] - env[0].max_deflection).abs() < 1e-12 * env[0].max_deflection);
         assert!(static_deflection_crawl(&beam, &train, 11.0, &heads).is_err());
+    }
+
+    /// The shear at a section jumps by the force as the force passes it: on a simple span l
+    /// under one force P, the shear at x takes every value of P (1 - a/l) for a > x and of
+    /// -P a/l for a < x (Timoshenko and Gere 1961), so the crawl's extremes at mid-span are +P/2
+    /// and -P/2, both reached only as limits beside the jump, and at x = l/4 +3P/4 and -P/4.
+    /// Sampling the pieces alone (not their left limits) gave -0.469 P at mid-span.
+    #[test]
+    fn the_shear_crawl_reaches_both_sides_of_the_jump() {
+        let (l, p) = (20.0, 1e5);
+        let beam = simple(l, 2e9);
+        let train = LoadTrain::single("p", p);
+        let env = static_envelope(
+            &beam,
+            &train,
+            &[Output::shear(l / 2.0), Output::shear(l / 4.0)],
+        )
+        .unwrap();
+        let mid = env[0].expect("static type");
+        let quarter = env[1].expect("static type");
+        for (got, want) in [
+            (mid.max.value, 0.5 * p),
+            (mid.min.value, -0.5 * p),
+            (quarter.max.value, 0.75 * p),
+            (quarter.min.value, -0.25 * p),
+        ] {
+            assert!((got - want).abs() <= 1e-6 * p, "{got} against {want}");
+        }
     }
 
     /// A span of 1 µm next to a 25 m span: the two close supports clamp the long span, which
