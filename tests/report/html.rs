@@ -73,8 +73,9 @@ fn html_is_self_contained() {
             .all(|u| u.starts_with("http://www.w3.org/2000/svg")),
         "{urls:?}"
     );
-    // Six figures of the results, the model sketch and the axle diagram.
-    assert_eq!(html.matches("<svg").count(), 8, "eight inline figures");
+    // Six figures of the results, three along the deck (the fixture's acceleration check
+    // reads the deck), the model sketch and the axle diagram.
+    assert_eq!(html.matches("<svg").count(), 11, "eleven inline figures");
     assert!(html.contains("name=\"viewport\""), "phone layout");
     assert!(html.contains("@media print"), "print layout");
 }

@@ -48,7 +48,9 @@ fn pdf_has_pages_verdict_project_and_every_check_code() {
         derived <= 1 && figures == derived + 1,
         "{derived} {figures}"
     );
-    assert_eq!(inputs, figures + 3, "two figures a page, on three pages");
+    // Six figures of the results and three along the deck with their maxima table (the
+    // fixture's acceleration check reads the deck), two figures a page.
+    assert_eq!(inputs, figures + 5, "two figures a page, on five pages");
     assert!(page_of("Assumptions") >= inputs);
     let provenance = page_of("6 Provenance");
     assert!(provenance > inputs);
