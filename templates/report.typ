@@ -400,8 +400,9 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
 // ---------------------------------------------------------------- per-train small multiples
 #for (k, what) in (("daf", [DAF]), ("acceleration", [Peak deck acceleration]), ("deflection", [Peak dynamic deflection])) {
   let tc = data.plots.sweep.at(k + "_panels", default: none)
+  let lim = data.plots.sweep.at((daf: "daf_limit", acceleration: "acceleration_limit_m_s2", deflection: "deflection_limit_mm").at(k), default: none)
   if tc != none and (k + "-panels") in figs {
-    fig(k + "-panels", [#what of each of the #tc.train_count trains against speed at #data.plots.sweep.points.at(tc.point).label, one chart per train on common axes, highest peak first; dashed red: the limit, dashed grey: the design speed.])
+    fig(k + "-panels", [#what of each of the #tc.train_count trains against speed at #data.plots.sweep.points.at(tc.point).label, one chart per train on common axes, highest peak first; #if lim != none [dashed red: the limit, ]dashed grey: the design speed.])
   }
 }
 
