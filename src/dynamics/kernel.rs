@@ -1,8 +1,12 @@
 //! The step loop of one passage: everything that does not depend on the speed, prepared once
 //! ([`Prepared`]: checked inputs, modal rows of the outputs, the load and correction tables, the
 //! quasi-static references), then each mode advanced by the piecewise-exact recurrence of
-//! `integrate` and every output's signed extremes tracked at every step. Owns the time-step
-//! rule; never prints, never reads files, and records a history only when asked.
+//! `integrate` and every output's signed extremes tracked at every step. The steps go in
+//! chunks: the modal pass advances every mode over a chunk's steps (and forms the static
+//! correction of every row at each of them), then each row is evaluated over the whole chunk
+//! in one pass, its coefficients held and the steps in the inner loop, which vectorises
+//! across steps. Owns the time-step rule; never prints, never reads files, and records a
+//! history only when asked.
 //!
 //! An output is a row on the modal state: static-type rows (deflection, rotation, bending
 //! moment, shear, reaction) multiply the modal displacements and add the static correction of
@@ -22,6 +26,7 @@ use super::options::{Damping, SolverOptions};
 use super::output::{Extreme, Extremes, Output, Quantity, StaticExtremes};
 use super::statics::{Side, check_crawl, crawl_extremes, influence_lines};
 use super::table::{LANES, Lane, LoadTable, add, correction_table, mul, sub, to_lanes};
+use rayon::prelude::*;
 
 /// Step coefficients of one lane block of modes (see [`StepCoefficients`]), with 2 zeta omega
 /// and omega² for the modal acceleration.
@@ -51,10 +56,57 @@ struct BlockState {
 }
 
 /// Running signed extremes of one row: (largest value, its first step), (smallest, its step).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Running {
     max: (f64, usize),
     min: (f64, usize),
+}
+
+impl Running {
+    /// Before any step: every value exceeds the maximum and undercuts the minimum.
+    const START: Running = Running {
+        max: (f64::NEG_INFINITY, 0),
+        min: (f64::INFINITY, 0),
+    };
+
+    /// Takes the values of steps `first`, `first + 1`, ...: a value replaces the extreme it
+    /// strictly exceeds, so a tie keeps the first step (and the value of that step, whatever
+    /// the sign of a zero). The chunk's largest and smallest values are found in four lanes
+    /// (branch-free), and only when one beats the running extreme is its first step looked up.
+    #[inline(always)]
+    fn update(&mut self, first: usize, values: &[f64]) {
+        let mut hi = [f64::NEG_INFINITY; LANES];
+        let mut lo = [f64::INFINITY; LANES];
+        let mut lanes = values.chunks_exact(LANES);
+        for c in &mut lanes {
+            for j in 0..LANES {
+                hi[j] = if c[j] > hi[j] { c[j] } else { hi[j] };
+                lo[j] = if c[j] < lo[j] { c[j] } else { lo[j] };
+            }
+        }
+        for &v in lanes.remainder() {
+            hi[0] = if v > hi[0] { v } else { hi[0] };
+            lo[0] = if v < lo[0] { v } else { lo[0] };
+        }
+        let high = hi
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, |a, b| if b > a { b } else { a });
+        let low = lo
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, |a, b| if b < a { b } else { a });
+        if high > self.max.0
+            && let Some(t) = values.iter().position(|&v| v == high)
+        {
+            self.max = (values[t], first + t);
+        }
+        if low < self.min.0
+            && let Some(t) = values.iter().position(|&v| v == low)
+        {
+            self.min = (values[t], first + t);
+        }
+    }
 }
 
 /// A break of the exact static value of static-type row `row` as a point force passes a break
@@ -71,64 +123,39 @@ struct JumpEvent {
 /// History buffers of the rows, `[row][step]` (static-type rows first, then acceleration rows).
 type Record<'a> = Option<&'a mut [Vec<f64>]>;
 
-/// The running extremes of every row, one array per field so the update of a step is a
-/// branch-free pass over the rows.
-struct Extrema {
-    max: Vec<f64>,
-    max_at: Vec<usize>,
-    min: Vec<f64>,
-    min_at: Vec<usize>,
+/// Steps evaluated together: the modal pass advances the modes over this many steps, then
+/// each row is evaluated over them in one pass (its coefficients held, the steps in the inner
+/// loop).
+const CHUNK: usize = 32;
+
+/// What the modal pass leaves for the row passes, for the steps of one chunk: the modal
+/// vectors q_n - P_n / omega_n² (`z`) and the modal accelerations (`acc`), mode by mode
+/// (`z[mode][t]`, modes padded to whole lane blocks), and the static correction with the
+/// jumps of every static-type row (`correction[row][t]`).
+struct Chunk {
+    z: Vec<[f64; CHUNK]>,
+    acc: Vec<[f64; CHUNK]>,
+    correction: Vec<[f64; CHUNK]>,
 }
 
-impl Extrema {
-    fn new(rows: usize) -> Self {
-        Extrema {
-            max: vec![f64::NEG_INFINITY; rows],
-            max_at: vec![0; rows],
-            min: vec![f64::INFINITY; rows],
-            min_at: vec![0; rows],
-        }
-    }
-
-    /// Takes the values of step i: a value replaces the extreme it strictly exceeds, so a tie
-    /// keeps the first step.
-    #[inline(always)]
-    fn update(&mut self, i: usize, values: &[f64]) {
-        let n = values.len();
-        let (max, max_at) = (&mut self.max[..n], &mut self.max_at[..n]);
-        let (min, min_at) = (&mut self.min[..n], &mut self.min_at[..n]);
-        for r in 0..n {
-            let v = values[r];
-            let up = v > max[r];
-            max[r] = if up { v } else { max[r] };
-            max_at[r] = if up { i } else { max_at[r] };
-            let down = v < min[r];
-            min[r] = if down { v } else { min[r] };
-            min_at[r] = if down { i } else { min_at[r] };
-        }
-    }
-
-    fn into_running(self) -> Vec<Running> {
-        (0..self.max.len())
-            .map(|r| Running {
-                max: (self.max[r], self.max_at[r]),
-                min: (self.min[r], self.min_at[r]),
-            })
-            .collect()
-    }
-}
-
-/// The modal sums of rows `coef` (`coef[r * nb + b]`: lane block b of row r) on the modal
-/// vector `x` (lane blocks) into `out[r]`: per lane the blocks in order, then the lanes
-/// pairwise.
+/// The modal sums of one row with lane-block coefficients `coef` (`coef[b]`: block b) on the
+/// mode-major vectors `x` (`x[mode][t]`) into `out[t]` for each step t of the chunk: per
+/// lane the blocks in order, then the lanes pairwise.
 #[inline(always)]
-fn modal_sums<const NB: usize>(nb: usize, coef: &[Lane], x: &[Lane], out: &mut [f64]) {
+fn row_sums<const NB: usize>(nb: usize, coef: &[Lane], x: &[[f64; CHUNK]], out: &mut [f64]) {
     let nb = if NB > 0 { NB } else { nb };
-    let x = &x[..nb];
-    for (o, c) in out.iter_mut().zip(coef.chunks_exact(nb)) {
-        let mut s = mul(c[0], x[0]);
+    let coef = &coef[..nb];
+    let x = &x[..nb * LANES];
+    let n = out.len().min(CHUNK);
+    for (t, o) in out[..n].iter_mut().enumerate() {
+        let mut s = [0.0; LANES];
+        for j in 0..LANES {
+            s[j] = coef[0][j] * x[j][t];
+        }
         for b in 1..nb {
-            s = add(s, mul(c[b], x[b]));
+            for j in 0..LANES {
+                s[j] += coef[b][j] * x[b * LANES + j][t];
+            }
         }
         *o = (s[0] + s[1]) + (s[2] + s[3]);
     }
@@ -138,25 +165,32 @@ fn modal_sums<const NB: usize>(nb: usize, coef: &[Lane], x: &[Lane], out: &mut [
 /// passed, the slopes of the ramps passed, their offsets).
 type Jumps<'a> = Option<(f64, &'a [f64], &'a [f64], &'a [f64])>;
 
-/// Adds to the static-type rows' modal sums `values` the static correction interpolated
-/// between the correction rows `c0` and `c1` with weight `frac` and, when `jumps` = (head
-/// position s, steps passed, slopes passed, offsets passed) is given, the exact jump part
-/// step + (slope s - offset) of every row.
+/// The static correction of every static-type row at step `t` of a chunk into `out[r][t]`:
+/// interpolated between the correction rows `c0` and `c1` with weight `frac` and, when
+/// `jumps` = (head position s, steps passed, slopes passed, offsets passed) is given, the
+/// exact jump part step + (slope s - offset) of every row.
 #[inline(always)]
-fn add_correction(values: &mut [f64], c0: &[f64], c1: &[f64], frac: f64, jumps: Jumps<'_>) {
-    let n = values.len();
+fn step_correction(
+    out: &mut [[f64; CHUNK]],
+    t: usize,
+    c0: &[f64],
+    c1: &[f64],
+    frac: f64,
+    jumps: Jumps<'_>,
+) {
+    let n = out.len();
+    let t = t.min(CHUNK - 1);
     let (c0, c1) = (&c0[..n], &c1[..n]);
     match jumps {
         Some((s, step, slope, offset)) => {
             let (step, slope, offset) = (&step[..n], &slope[..n], &offset[..n]);
             for r in 0..n {
-                values[r] +=
-                    c0[r] + frac * (c1[r] - c0[r]) + (step[r] + (slope[r] * s - offset[r]));
+                out[r][t] = c0[r] + frac * (c1[r] - c0[r]) + (step[r] + (slope[r] * s - offset[r]));
             }
         }
         None => {
             for r in 0..n {
-                values[r] += c0[r] + frac * (c1[r] - c0[r]) + 0.0;
+                out[r][t] = c0[r] + frac * (c1[r] - c0[r]) + 0.0;
             }
         }
     }
@@ -182,8 +216,8 @@ pub(crate) struct Prepared {
     /// The exact quasi-static crawl of each static-type output (`None` for the others).
     pub statics: Vec<Option<StaticExtremes>>,
     table: LoadTable,
-    /// Static correction per table row and static-type row (see [`correction_table`]); empty
-    /// when off.
+    /// Static correction per static-type row and table row, a column per row (see
+    /// [`correction_table`]); empty when off.
     correction: Vec<f64>,
     beam_length: f64,
     /// Shortest span, m: the passage rule resolves a load crossing it.
@@ -410,8 +444,11 @@ pub(crate) fn prepare(
     }
     check_crawl(beam, train)?;
     let mut statics: Vec<Option<StaticExtremes>> = vec![None; outputs.len()];
-    for (&k, line) in static_rows.iter().zip(&lines) {
-        let crawl = crawl_extremes(line, train, len);
+    let crawls: Vec<StaticExtremes> = lines
+        .par_iter()
+        .map(|line| crawl_extremes(line, train, len))
+        .collect();
+    for (&k, crawl) in static_rows.iter().zip(crawls) {
         statics[k] = Some(match statics[k] {
             Some(other) => other.merge(&crawl),
             None => crawl,
@@ -686,10 +723,11 @@ impl Prepared {
         }
     }
 
-    /// The step loop with `NB` lane blocks of modes (0: read at run time). Per step: the
-    /// modal load from the table, every block advanced, then each kind of row evaluated in
-    /// one pass over its rows (modal sums, the static correction with the exact jumps, the
-    /// running extremes).
+    /// The step loop with `NB` lane blocks of modes (0: read at run time), a chunk of
+    /// [`CHUNK`] steps at a time: the modal pass takes the modal load from the table and
+    /// advances every block over the chunk's steps, then each row is evaluated over the chunk
+    /// in one pass (modal sums, the static correction with the exact jumps for static-type
+    /// rows, the running extremes, the history when recorded).
     fn run_blocks<const NB: usize>(
         &self,
         speed: f64,
@@ -738,6 +776,7 @@ impl Prepared {
                 inv_k: inv_k[b],
             })
             .collect();
+        let blocks = &blocks[..nb];
         let zero = [0.0; LANES];
         let mut state = vec![
             BlockState {
@@ -747,31 +786,26 @@ impl Prepared {
             };
             nb
         ];
+        let state = &mut state[..nb];
         let table = &self.table;
         let inv_ds = 1.0 / table.spacing;
         // The row below head position s and the interpolation weight, in both tables (the
         // zero rows past the end).
+        // (floor(u) + 1 < rows is u < rows - 1; a table has far fewer than 2^31 rows, the
+        // bound keeps the conversion exact regardless.)
+        let last_row = table.rows.saturating_sub(1).min(i32::MAX as usize) as f64;
         let locate = |s: f64| -> (usize, f64) {
             let u = s * inv_ds;
-            if u >= 0.0 && (u as usize) + 1 < table.rows {
-                let k = u as usize;
-                (k, u - k as f64)
+            if u >= 0.0 && u < last_row {
+                let k = u as i32;
+                (k as usize, u - f64::from(k))
             } else {
                 (table.rows, 0.0)
             }
         };
         let load_rows = |k: usize| -> (&[Lane], &[Lane]) {
-            (
-                &table.values[k * nb..(k + 1) * nb],
-                &table.values[(k + 1) * nb..(k + 2) * nb],
-            )
-        };
-        let correction = &self.correction[..];
-        let correction_rows = |k: usize| -> (&[f64], &[f64]) {
-            (
-                &correction[k * nd..(k + 1) * nd],
-                &correction[(k + 1) * nd..(k + 2) * nd],
-            )
+            let rows = &table.values[k * nb..(k + 2) * nb];
+            rows.split_at(nb)
         };
         // The kinks' ramps of the modal load (see [`LoadTable`]), advanced with the head
         // position: per block the slopes passed and their offsets, ramp = slope s - offset.
@@ -779,126 +813,145 @@ impl Prepared {
         let mut kink_cursor = 0;
         let mut ramp_slope = vec![zero; nb];
         let mut ramp_offset = vec![zero; nb];
+        let (ramp_slope, ramp_offset) = (&mut ramp_slope[..nb], &mut ramp_offset[..nb]);
+        let mut next_kink = kinks.first().map_or(f64::INFINITY, |k| k.0);
         let mut pass_kinks = |s: f64, ramp_slope: &mut [Lane], ramp_offset: &mut [Lane]| {
-            while kink_cursor < kinks.len() && kinks[kink_cursor].0 <= s {
+            while next_kink <= s {
                 let (at, slopes) = &kinks[kink_cursor];
                 for b in 0..nb {
                     ramp_slope[b] = add(ramp_slope[b], slopes[b]);
                     ramp_offset[b] = add(ramp_offset[b], mul(slopes[b], [*at; LANES]));
                 }
                 kink_cursor += 1;
+                next_kink = kinks.get(kink_cursor).map_or(f64::INFINITY, |k| k.0);
             }
         };
+        let correction = &self.correction[..];
+        let correction_rows =
+            |k: usize| -> (&[f64], &[f64]) { correction[k * nd..(k + 2) * nd].split_at(nd) };
         // The exact jump part of the static-type rows (with the static correction only),
         // advanced with the head position: per row the steps passed, the slopes of the ramps
         // passed and their offsets.
         let events: &[JumpEvent] = if corrected { &self.jump_events } else { &[] };
         let mut event_cursor = 0;
+        let mut next_event = events.first().map_or(f64::INFINITY, |e| e.at);
         let mut jump_step = vec![0.0; nd];
         let mut jump_slope = vec![0.0; nd];
         let mut jump_offset = vec![0.0; nd];
         let mut pass_events = |s: f64, step: &mut [f64], slope: &mut [f64], offset: &mut [f64]| {
-            while event_cursor < events.len() && events[event_cursor].at <= s {
+            while next_event <= s {
                 let e = events[event_cursor];
                 step[e.row] += e.step;
                 slope[e.row] += e.slope;
                 offset[e.row] += e.slope * e.at;
                 event_cursor += 1;
+                next_event = events.get(event_cursor).map_or(f64::INFINITY, |e| e.at);
             }
         };
-        let mut extrema = Extrema::new(nd + na);
         let (dc, ac) = (&self.static_coef[..], &self.acceleration_coef[..]);
-        // This step's values of every row (static-type rows first) and the modal vectors the
-        // rows read: q_n - P_n / omega_n² and the modal accelerations.
-        let mut values = vec![0.0; nd + na];
-        let mut zs = vec![zero; nb];
-        let mut accs = vec![zero; nb];
-        // At rest at t = 0 the modal acceleration is the modal force.
-        let (k, frac) = locate(head0);
-        pass_kinks(head0, &mut ramp_slope, &mut ramp_offset);
-        let (r0, r1) = load_rows(k);
-        for b in 0..nb {
-            let ramp = if k == table.rows {
-                zero
-            } else {
-                sub(mul(ramp_slope[b], [head0; LANES]), ramp_offset[b])
-            };
-            let a = r0[b];
-            let p = add(add(a, mul([frac; LANES], sub(r1[b], a))), ramp);
-            state[b].p0 = p;
-            accs[b] = p;
-            zs[b] = sub(zero, mul(blocks[b].inv_k, p));
-        }
-        pass_events(head0, &mut jump_step, &mut jump_slope, &mut jump_offset);
-        {
-            let (vd, va) = values.split_at_mut(nd);
-            modal_sums::<NB>(nb, dc, &zs, vd);
-            modal_sums::<NB>(nb, ac, &accs, va);
-            if corrected {
-                // The correction rows at head position 0 with the jumps at the head.
-                let (c0, c1) = correction_rows(0);
-                let jumps = Some((head0, &jump_step[..], &jump_slope[..], &jump_offset[..]));
-                add_correction(vd, c0, c1, 0.0, jumps);
-            }
-        }
-        extrema.update(0, &values);
-        if let Some(h) = &mut record {
-            for (row, &v) in h.iter_mut().zip(&values) {
-                row[0] = v;
-            }
-        }
-        for i in 1..=steps {
-            let s = head0 + speed * (i as f64 * dt);
-            let (k, frac) = locate(s);
-            let past = k == table.rows;
-            pass_kinks(s, &mut ramp_slope, &mut ramp_offset);
-            pass_events(s, &mut jump_step, &mut jump_slope, &mut jump_offset);
-            let (r0, r1) = load_rows(k);
-            let w = [frac; LANES];
-            for b in 0..nb {
-                let c = &blocks[b];
-                let st = &mut state[b];
-                let ramp = if past {
-                    zero
+        let mut running = vec![Running::START; nd + na];
+        let mut chunk = Chunk {
+            z: vec![[0.0; CHUNK]; nb * LANES],
+            acc: vec![[0.0; CHUNK]; nb * LANES],
+            correction: vec![[0.0; CHUNK]; if corrected { nd } else { 0 }],
+        };
+        let mut values = [0.0; CHUNK];
+        let mut first = 0;
+        let mut count = 0.0;
+        while first <= steps {
+            let n = (steps + 1 - first).min(CHUNK);
+            let modes_z = &mut chunk.z[..nb * LANES];
+            let modes_acc = &mut chunk.acc[..nb * LANES];
+            for t in 0..n {
+                let i = first + t;
+                // i as f64, counted (exact below 2^53 steps).
+                let s = if i == 0 {
+                    head0
                 } else {
-                    sub(mul(ramp_slope[b], [s; LANES]), ramp_offset[b])
+                    head0 + speed * (count * dt)
                 };
-                let a = r0[b];
-                let p = add(add(a, mul(w, sub(r1[b], a))), ramp);
-                let q = add(
-                    add(mul(c.a00, st.q), mul(c.a01, st.v)),
-                    add(mul(c.b00, st.p0), mul(c.b01, p)),
-                );
-                let v = add(
-                    add(mul(c.a10, st.q), mul(c.a11, st.v)),
-                    add(mul(c.b10, st.p0), mul(c.b11, p)),
-                );
-                // Modal acceleration from the equation of motion.
-                accs[b] = sub(sub(p, mul(c.cd, v)), mul(c.ck, q));
-                zs[b] = sub(q, mul(c.inv_k, p));
-                st.q = q;
-                st.v = v;
-                st.p0 = p;
-            }
-            let (vd, va) = values.split_at_mut(nd);
-            modal_sums::<NB>(nb, dc, &zs, vd);
-            modal_sums::<NB>(nb, ac, &accs, va);
-            if corrected {
-                // Past the table the train has left: the correction rows and the jumps are
-                // zero.
-                let (c0, c1) = correction_rows(k);
-                let jumps =
-                    (!past).then_some((s, &jump_step[..], &jump_slope[..], &jump_offset[..]));
-                add_correction(vd, c0, c1, frac, jumps);
-            }
-            extrema.update(i, &values);
-            if let Some(h) = &mut record {
-                for (row, &v) in h.iter_mut().zip(&values) {
-                    row[i] = v;
+                count += 1.0;
+                let (k, frac) = locate(s);
+                let past = k == table.rows;
+                pass_kinks(s, ramp_slope, ramp_offset);
+                let (r0, r1) = load_rows(k);
+                let w = [frac; LANES];
+                for b in 0..nb {
+                    let c = &blocks[b];
+                    let st = &mut state[b];
+                    let ramp = if past {
+                        zero
+                    } else {
+                        sub(mul(ramp_slope[b], [s; LANES]), ramp_offset[b])
+                    };
+                    let a = r0[b];
+                    let p = add(add(a, mul(w, sub(r1[b], a))), ramp);
+                    let (z, acc) = if i == 0 {
+                        // At rest at t = 0 the modal acceleration is the modal force.
+                        st.p0 = p;
+                        (sub(zero, mul(c.inv_k, p)), p)
+                    } else {
+                        let q = add(
+                            add(mul(c.a00, st.q), mul(c.a01, st.v)),
+                            add(mul(c.b00, st.p0), mul(c.b01, p)),
+                        );
+                        let v = add(
+                            add(mul(c.a10, st.q), mul(c.a11, st.v)),
+                            add(mul(c.b10, st.p0), mul(c.b11, p)),
+                        );
+                        st.q = q;
+                        st.v = v;
+                        st.p0 = p;
+                        // Modal acceleration from the equation of motion.
+                        (
+                            sub(q, mul(c.inv_k, p)),
+                            sub(sub(p, mul(c.cd, v)), mul(c.ck, q)),
+                        )
+                    };
+                    for j in 0..LANES {
+                        modes_z[b * LANES + j][t] = z[j];
+                        modes_acc[b * LANES + j][t] = acc[j];
+                    }
+                }
+                if corrected {
+                    pass_events(s, &mut jump_step, &mut jump_slope, &mut jump_offset);
+                    let out = &mut chunk.correction[..];
+                    let jumps = (s, &jump_step[..], &jump_slope[..], &jump_offset[..]);
+                    if i == 0 {
+                        // The correction rows at head position 0 with the jumps at the head.
+                        let (c0, c1) = correction_rows(0);
+                        step_correction(out, t, c0, c1, 0.0, Some(jumps));
+                    } else {
+                        // Past the table the train has left: the correction rows and the
+                        // jumps are zero.
+                        let (c0, c1) = correction_rows(k);
+                        step_correction(out, t, c0, c1, frac, (!past).then_some(jumps));
+                    }
                 }
             }
+            let values = &mut values[..n];
+            for (r, run) in running[..nd].iter_mut().enumerate() {
+                row_sums::<NB>(nb, &dc[r * nb..(r + 1) * nb], &chunk.z, values);
+                if corrected {
+                    for (v, c) in values.iter_mut().zip(&chunk.correction[r]) {
+                        *v += c;
+                    }
+                }
+                run.update(first, values);
+                if let Some(h) = &mut record {
+                    h[r][first..first + n].copy_from_slice(values);
+                }
+            }
+            for (r, run) in running[nd..].iter_mut().enumerate() {
+                row_sums::<NB>(nb, &ac[r * nb..(r + 1) * nb], &chunk.acc, values);
+                run.update(first, values);
+                if let Some(h) = &mut record {
+                    h[nd + r][first..first + n].copy_from_slice(values);
+                }
+            }
+            first += n;
         }
-        extrema.into_running()
+        running
     }
 }
 
@@ -912,29 +965,43 @@ mod tests {
         x * 10f64.powi((i % 7) as i32 - 3)
     }
 
-    /// The row pass against the plain sums, mode by mode: sum_n c_n x_n per row (the modes
-    /// padded to whole lane blocks), to 1e-14 of the sum of magnitudes.
+    /// The row pass against the plain sums, mode by mode: sum_n c_n x_n(t) at every step of
+    /// a chunk (the modes padded to whole lane blocks), to 1e-14 of the sum of magnitudes; the
+    /// compile-time block count gives the same bits as the run-time one.
     #[test]
-    fn modal_sums_are_the_plain_dot_products() {
-        for (count, rows) in [(3_usize, 1_usize), (3, 124), (7, 5), (20, 2), (29, 41)] {
+    fn row_sums_are_the_plain_dot_products() {
+        for (count, steps) in [
+            (3_usize, CHUNK),
+            (3, 5),
+            (7, CHUNK - 3),
+            (20, CHUNK),
+            (29, 17),
+        ] {
             let nb = count.div_ceil(LANES);
-            let c: Vec<Vec<f64>> = (0..rows)
-                .map(|r| (0..count).map(|n| value(r * 31 + n)).collect())
-                .collect();
-            let x: Vec<f64> = (0..count).map(|n| value(1000 + n)).collect();
-            let coef: Vec<Lane> = c.iter().flat_map(|row| to_lanes(row)).collect();
-            let mut out = vec![f64::NAN; rows];
-            modal_sums::<0>(nb, &coef, &to_lanes(&x), &mut out);
-            for (o, row) in out.iter().zip(&c) {
-                let plain: f64 = row.iter().zip(&x).map(|(a, b)| a * b).sum();
-                let scale: f64 = row.iter().zip(&x).map(|(a, b)| (a * b).abs()).sum();
+            let c: Vec<f64> = (0..count).map(|n| value(31 + n)).collect();
+            let x = |n: usize, t: usize| value(1000 + 37 * n + t);
+            let mut modes = vec![[0.0; CHUNK]; nb * LANES];
+            for (n, mode) in modes.iter_mut().enumerate().take(count) {
+                for (t, v) in mode.iter_mut().enumerate().take(steps) {
+                    *v = x(n, t);
+                }
+            }
+            let coef = to_lanes(&c);
+            let mut out = vec![f64::NAN; steps];
+            row_sums::<0>(nb, &coef, &modes, &mut out);
+            for (t, o) in out.iter().enumerate() {
+                let plain: f64 = (0..count).map(|n| c[n] * x(n, t)).sum();
+                let scale: f64 = (0..count).map(|n| (c[n] * x(n, t)).abs()).sum();
                 assert!((o - plain).abs() <= 1e-14 * scale, "{o} vs {plain}");
             }
-            if nb == 1 {
-                let mut fixed = vec![f64::NAN; rows];
-                modal_sums::<1>(nb, &coef, &to_lanes(&x), &mut fixed);
-                assert_eq!(fixed, out);
+            let mut fixed = vec![f64::NAN; steps];
+            match nb {
+                1 => row_sums::<1>(nb, &coef, &modes, &mut fixed),
+                2 => row_sums::<2>(nb, &coef, &modes, &mut fixed),
+                5 => row_sums::<5>(nb, &coef, &modes, &mut fixed),
+                _ => row_sums::<0>(nb, &coef, &modes, &mut fixed),
             }
+            assert_eq!(fixed, out);
         }
     }
 
@@ -943,46 +1010,65 @@ mod tests {
     #[test]
     fn the_correction_pass_is_the_plain_formula() {
         let n = 9;
-        let v: Vec<f64> = (0..n).map(value).collect();
         let c0: Vec<f64> = (0..n).map(|r| value(50 + r)).collect();
         let c1: Vec<f64> = (0..n).map(|r| value(80 + r)).collect();
         let step: Vec<f64> = (0..n).map(|r| value(110 + r)).collect();
         let slope: Vec<f64> = (0..n).map(|r| value(140 + r)).collect();
         let offset: Vec<f64> = (0..n).map(|r| value(170 + r)).collect();
         let (s, frac) = (12.5, 0.375);
-        let mut with = v.clone();
-        add_correction(&mut with, &c0, &c1, frac, Some((s, &step, &slope, &offset)));
-        let mut without = v.clone();
-        add_correction(&mut without, &c0, &c1, frac, None);
+        let t = 17;
+        let mut with = vec![[f64::NAN; CHUNK]; n];
+        step_correction(
+            &mut with,
+            t,
+            &c0,
+            &c1,
+            frac,
+            Some((s, &step, &slope, &offset)),
+        );
+        let mut without = vec![[f64::NAN; CHUNK]; n];
+        step_correction(&mut without, t, &c0, &c1, frac, None);
+        let (with, without): (Vec<f64>, Vec<f64>) =
+            with.iter().zip(&without).map(|(a, b)| (a[t], b[t])).unzip();
         for r in 0..n {
             let stat = c0[r] + frac * (c1[r] - c0[r]);
             let jump = step[r] + slope[r] * s - offset[r];
             // To rounding: 1e-15 of the magnitudes summed.
-            let scale = v[r].abs() + c0[r].abs() + c1[r].abs();
+            let scale = c0[r].abs() + c1[r].abs();
             let jump_scale = step[r].abs() + (slope[r] * s).abs() + offset[r].abs();
-            assert!((with[r] - (v[r] + stat + jump)).abs() <= 1e-15 * (scale + jump_scale));
-            assert!((without[r] - (v[r] + stat)).abs() <= 1e-15 * scale);
+            assert!((with[r] - (stat + jump)).abs() <= 1e-15 * (scale + jump_scale));
+            assert!((without[r] - stat).abs() <= 1e-15 * scale);
         }
     }
 
-    /// The branch-free extremes against a plain scan: the largest and smallest value of each
-    /// row with the first step that reaches it.
+    /// The chunked extremes against a plain scan of all steps: the largest and smallest value
+    /// of a series with the first step that reaches it, whatever the chunk boundaries, ties
+    /// (values rounded to 0.1) and zeros of either sign included.
     #[test]
-    fn extrema_keep_the_first_step_of_each_extreme() {
-        let (rows, steps) = (5, 200);
-        let at = |i: usize, r: usize| (value(i * 13 + r) * 1e3).round() / 10.0;
-        let mut e = Extrema::new(rows);
-        for i in 0..steps {
-            let values: Vec<f64> = (0..rows).map(|r| at(i, r)).collect();
-            e.update(i, &values);
-        }
-        for (r, run) in e.into_running().iter().enumerate() {
-            let series: Vec<f64> = (0..steps).map(|i| at(i, r)).collect();
-            let max = series.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            let min = series.iter().copied().fold(f64::INFINITY, f64::min);
-            let first = |m: f64| series.iter().position(|&v| v == m).unwrap();
-            assert_eq!(run.max, (max, first(max)));
-            assert_eq!(run.min, (min, first(min)));
+    fn extremes_keep_the_first_step_of_each_extreme() {
+        for steps in [1_usize, 7, 200, 3 * CHUNK + 5] {
+            let at = |i: usize| {
+                let v = (value(i * 13) * 1e3).round() / 10.0;
+                if v == 0.0 && i % 2 == 1 { -0.0 } else { v }
+            };
+            let series: Vec<f64> = (0..steps).map(at).collect();
+            let mut run = Running::START;
+            for (c, values) in series.chunks(CHUNK).enumerate() {
+                run.update(c * CHUNK, values);
+            }
+            let mut plain = Running::START;
+            for (i, &v) in series.iter().enumerate() {
+                if v > plain.max.0 {
+                    plain.max = (v, i);
+                }
+                if v < plain.min.0 {
+                    plain.min = (v, i);
+                }
+            }
+            assert_eq!(run.max.1, plain.max.1);
+            assert_eq!(run.min.1, plain.min.1);
+            assert_eq!(run.max.0.to_bits(), plain.max.0.to_bits());
+            assert_eq!(run.min.0.to_bits(), plain.min.0.to_bits());
         }
     }
 }
