@@ -125,7 +125,9 @@ type Record<'a> = Option<&'a mut [Vec<f64>]>;
 
 /// Steps evaluated together: the modal pass advances the modes over this many steps, then
 /// each row is evaluated over them in one pass (its coefficients held, the steps in the inner
-/// loop).
+/// loop). Longer chunks share more of each pass's set-up, but the static correction of every
+/// row over a chunk (rows x CHUNK x 8 B, 31 KB for the deck envelope's 124 static-type rows)
+/// must stay in the first-level cache: 128 ran the deck envelope 40 % slower, 16 about as much.
 const CHUNK: usize = 32;
 
 /// What the modal pass leaves for the row passes, for the steps of one chunk: the modal
