@@ -141,26 +141,48 @@ struct Chunk {
 }
 
 /// The modal sums of one row with lane-block coefficients `coef` (`coef[b]`: block b) on the
-/// mode-major vectors `x` (`x[mode][t]`) into `out[t]` for each step t of the chunk: per
-/// lane the blocks in order, then the lanes pairwise.
+/// mode-major vectors `x` (`x[mode][t]`) into `out[t]` for each step t of the chunk, plus
+/// `plus[t]` when given (the row's static correction): per lane the blocks in order, then the
+/// lanes pairwise, then the addend.
 #[inline(always)]
-fn row_sums<const NB: usize>(nb: usize, coef: &[Lane], x: &[[f64; CHUNK]], out: &mut [f64]) {
+fn row_sums<const NB: usize>(
+    nb: usize,
+    coef: &[Lane],
+    x: &[[f64; CHUNK]],
+    plus: Option<&[f64; CHUNK]>,
+    out: &mut [f64],
+) {
     let nb = if NB > 0 { NB } else { nb };
     let coef = &coef[..nb];
     let x = &x[..nb * LANES];
     let n = out.len().min(CHUNK);
-    for (t, o) in out[..n].iter_mut().enumerate() {
-        let mut s = [0.0; LANES];
-        for j in 0..LANES {
-            s[j] = coef[0][j] * x[j][t];
-        }
-        for b in 1..nb {
-            for j in 0..LANES {
-                s[j] += coef[b][j] * x[b * LANES + j][t];
+    match plus {
+        Some(plus) => {
+            for (t, o) in out[..n].iter_mut().enumerate() {
+                *o = modal_sum(nb, coef, x, t) + plus[t];
             }
         }
-        *o = (s[0] + s[1]) + (s[2] + s[3]);
+        None => {
+            for (t, o) in out[..n].iter_mut().enumerate() {
+                *o = modal_sum(nb, coef, x, t);
+            }
+        }
     }
+}
+
+/// One step's modal sum of [`row_sums`].
+#[inline(always)]
+fn modal_sum(nb: usize, coef: &[Lane], x: &[[f64; CHUNK]], t: usize) -> f64 {
+    let mut s = [0.0; LANES];
+    for j in 0..LANES {
+        s[j] = coef[0][j] * x[j][t];
+    }
+    for b in 1..nb {
+        for j in 0..LANES {
+            s[j] += coef[b][j] * x[b * LANES + j][t];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3])
 }
 
 /// The jump part of the static-type rows at a step: (head position s, per row the steps
@@ -933,19 +955,15 @@ impl Prepared {
             }
             let values = &mut values[..n];
             for (r, run) in running[..nd].iter_mut().enumerate() {
-                row_sums::<NB>(nb, &dc[r * nb..(r + 1) * nb], &chunk.z, values);
-                if corrected {
-                    for (v, c) in values.iter_mut().zip(&chunk.correction[r]) {
-                        *v += c;
-                    }
-                }
+                let plus = chunk.correction.get(r);
+                row_sums::<NB>(nb, &dc[r * nb..(r + 1) * nb], &chunk.z, plus, values);
                 run.update(first, values);
                 if let Some(h) = &mut record {
                     h[r][first..first + n].copy_from_slice(values);
                 }
             }
             for (r, run) in running[nd..].iter_mut().enumerate() {
-                row_sums::<NB>(nb, &ac[r * nb..(r + 1) * nb], &chunk.acc, values);
+                row_sums::<NB>(nb, &ac[r * nb..(r + 1) * nb], &chunk.acc, None, values);
                 run.update(first, values);
                 if let Some(h) = &mut record {
                     h[nd + r][first..first + n].copy_from_slice(values);
@@ -990,7 +1008,7 @@ mod tests {
             }
             let coef = to_lanes(&c);
             let mut out = vec![f64::NAN; steps];
-            row_sums::<0>(nb, &coef, &modes, &mut out);
+            row_sums::<0>(nb, &coef, &modes, None, &mut out);
             for (t, o) in out.iter().enumerate() {
                 let plain: f64 = (0..count).map(|n| c[n] * x(n, t)).sum();
                 let scale: f64 = (0..count).map(|n| (c[n] * x(n, t)).abs()).sum();
@@ -998,12 +1016,19 @@ mod tests {
             }
             let mut fixed = vec![f64::NAN; steps];
             match nb {
-                1 => row_sums::<1>(nb, &coef, &modes, &mut fixed),
-                2 => row_sums::<2>(nb, &coef, &modes, &mut fixed),
-                5 => row_sums::<5>(nb, &coef, &modes, &mut fixed),
-                _ => row_sums::<0>(nb, &coef, &modes, &mut fixed),
+                1 => row_sums::<1>(nb, &coef, &modes, None, &mut fixed),
+                2 => row_sums::<2>(nb, &coef, &modes, None, &mut fixed),
+                5 => row_sums::<5>(nb, &coef, &modes, None, &mut fixed),
+                _ => row_sums::<0>(nb, &coef, &modes, None, &mut fixed),
             }
             assert_eq!(fixed, out);
+            // With an addend: the same sums, then the addend added, bit for bit.
+            let plus: [f64; CHUNK] = std::array::from_fn(|t| value(2000 + t));
+            let mut with = vec![f64::NAN; steps];
+            row_sums::<0>(nb, &coef, &modes, Some(&plus), &mut with);
+            for t in 0..steps {
+                assert_eq!(with[t].to_bits(), (out[t] + plus[t]).to_bits());
+            }
         }
     }
 

@@ -26,6 +26,7 @@ mod roark_2002_girder_row;
 mod rules_kinds;
 mod statics_three_moment;
 mod superposition;
+mod time_step_refinement;
 mod trains_hslm;
 mod trains_library;
 mod trains_real;
