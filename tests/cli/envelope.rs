@@ -87,18 +87,22 @@ fn envelope_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
         .expect("run guideway")
 }
 
-#[test]
-fn envelope_csv_header_is_the_contract() {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("d.yaml"), SIMPLE_SPAN).unwrap();
-    let out = envelope_in(dir.path(), &["d.yaml"]);
+/// The CSV table of a successful `envelope` run (exit 0, or the failure with its message).
+fn table_of(out: std::process::Output) -> Table {
     assert_eq!(
         out.status.code(),
         Some(0),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let t = Table::parse(&String::from_utf8(out.stdout).unwrap());
+    Table::parse(&String::from_utf8(out.stdout).unwrap())
+}
+
+#[test]
+fn envelope_csv_header_is_the_contract() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("d.yaml"), SIMPLE_SPAN).unwrap();
+    let t = table_of(envelope_in(dir.path(), &["d.yaml"]));
     assert_eq!(t.header, HEADER);
     assert!(t.rows.iter().all(|r| r.len() == t.names.len()));
 }
@@ -113,9 +117,7 @@ fn envelope_csv_header_is_the_contract() {
 fn timoshenko_gere_simple_span_crawl_moment_is_pl_over_4_and_end_shear_is_p() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("d.yaml"), SIMPLE_SPAN).unwrap();
-    let out = envelope_in(dir.path(), &["d.yaml"]);
-    assert_eq!(out.status.code(), Some(0));
-    let t = Table::parse(&String::from_utf8(out.stdout).unwrap());
+    let t = table_of(envelope_in(dir.path(), &["d.yaml"]));
     // 21 positions: every span/20 with both supports, ascending, each support once.
     assert_eq!(t.rows.len(), 21);
     let x: Vec<f64> = t.rows.iter().map(|r| t.num(r, "x_m")).collect();
@@ -207,14 +209,10 @@ fn envelope_refuses_bad_input_and_an_output_over_its_input() {
 /// span/20 from every mid-span (a mode-2 resonance; see the example's header).
 #[test]
 fn continuous_example_hogs_over_the_inner_support_and_peaks_away_from_mid_span() {
-    let out = guideway(&["envelope", "examples/continuous-two-span-hslm.yaml"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let t = Table::parse(&String::from_utf8(out.stdout).unwrap());
+    let t = table_of(guideway(&[
+        "envelope",
+        "examples/continuous-two-span-hslm.yaml",
+    ]));
     assert_eq!(t.rows.len(), 41);
     let inner = t
         .rows
