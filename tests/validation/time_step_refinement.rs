@@ -85,7 +85,9 @@ fn three_modes_the_sweeps_largest_acceleration_holds_a_speeds_own_peak_may_not()
     // Within 0.5 %, and the figures docs/method.md states: 0.2 % and less than 0.06 %.
     assert!(largest <= 0.0025, "sweep's largest acceleration {largest}");
     assert!(deflection < 0.0006, "deflection {deflection}");
-    // The README's figure for a speed's own peak (2.9 %, at 173 km/h).
+    // The README's figure for a speed's own peak (2.9 %, at 173 km/h; measured 2.95 %): the
+    // band holds the stated figure to its printed precision with room for round-off, and
+    // fails if the rule improves or worsens, so the README must follow.
     assert!(
         (0.025..=0.033).contains(&worst) && (170.0..=176.0).contains(&at),
         "a speed's peak acceleration: {worst} at {at} km/h"
