@@ -5,7 +5,8 @@
 //! chunks: the modal pass advances every mode over a chunk's steps (and forms the static
 //! correction of every row at each of them), then each row is evaluated over the whole chunk
 //! in one pass, its coefficients held and the steps in the inner loop, which vectorises
-//! across steps. Owns the time-step rule; never prints, never reads files, and records a
+//! across steps. On an x86-64 processor with AVX the loop runs compiled for it, with the same
+//! results to the bit. Owns the time-step rule; never prints, never reads files, and records a
 //! history only when asked.
 //!
 //! An output is a row on the modal state: static-type rows (deflection, rotation, bending
@@ -734,6 +735,43 @@ impl Prepared {
         record: Record<'_>,
         head0: f64,
     ) -> Vec<Running> {
+        // Where the processor has AVX, the same loop compiled for it: lane blocks of four
+        // modes fill one register instead of two, and every value is formed by the same
+        // operations in the same order (AVX has no fused multiply-add), so the results are the
+        // same bits on any x86-64 (unit test). The check is cached after its first call.
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: `run_rows_avx` needs AVX, which the processor has (checked just above).
+            #[allow(unsafe_code)]
+            return unsafe { self.run_rows_avx(speed, dt, steps, record, head0) };
+        }
+        self.run_rows_any(speed, dt, steps, record, head0)
+    }
+
+    /// [`Prepared::run_rows_any`] compiled for AVX (see [`Prepared::run_rows`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn run_rows_avx(
+        &self,
+        speed: f64,
+        dt: f64,
+        steps: usize,
+        record: Record<'_>,
+        head0: f64,
+    ) -> Vec<Running> {
+        self.run_rows_any(speed, dt, steps, record, head0)
+    }
+
+    /// The step loop for the table's block count, in the instruction set of its caller.
+    #[inline(always)]
+    fn run_rows_any(
+        &self,
+        speed: f64,
+        dt: f64,
+        steps: usize,
+        record: Record<'_>,
+        head0: f64,
+    ) -> Vec<Running> {
         // A compile-time block count lets the compiler unroll the mode loops for the usual
         // cases (up to 24 modes); 0 is the general case.
         match self.table.blocks {
@@ -752,6 +790,7 @@ impl Prepared {
     /// advances every block over the chunk's steps, then each row is evaluated over the chunk
     /// in one pass (modal sums, the static correction with the exact jumps for static-type
     /// rows, the running extremes, the history when recorded).
+    #[inline(always)]
     fn run_blocks<const NB: usize>(
         &self,
         speed: f64,
@@ -833,21 +872,28 @@ impl Prepared {
         };
         // The kinks' ramps of the modal load (see [`LoadTable`]), advanced with the head
         // position: per block the slopes passed and their offsets, ramp = slope s - offset.
+        // The step loop tests the next kink's position itself and calls `pass_kinks` only when
+        // the head has reached it (likewise the jump events below): the test is all most
+        // steps need.
         let kinks = &table.kinks;
         let mut kink_cursor = 0;
         let mut ramp_slope = vec![zero; nb];
         let mut ramp_offset = vec![zero; nb];
         let (ramp_slope, ramp_offset) = (&mut ramp_slope[..nb], &mut ramp_offset[..nb]);
         let mut next_kink = kinks.first().map_or(f64::INFINITY, |k| k.0);
-        let mut pass_kinks = |s: f64, ramp_slope: &mut [Lane], ramp_offset: &mut [Lane]| {
-            while next_kink <= s {
-                let (at, slopes) = &kinks[kink_cursor];
+        let pass_kinks = |s: f64,
+                          cursor: &mut usize,
+                          next: &mut f64,
+                          ramp_slope: &mut [Lane],
+                          ramp_offset: &mut [Lane]| {
+            while *next <= s {
+                let (at, slopes) = &kinks[*cursor];
                 for b in 0..nb {
                     ramp_slope[b] = add(ramp_slope[b], slopes[b]);
                     ramp_offset[b] = add(ramp_offset[b], mul(slopes[b], [*at; LANES]));
                 }
-                kink_cursor += 1;
-                next_kink = kinks.get(kink_cursor).map_or(f64::INFINITY, |k| k.0);
+                *cursor += 1;
+                *next = kinks.get(*cursor).map_or(f64::INFINITY, |k| k.0);
             }
         };
         let correction = &self.correction[..];
@@ -862,14 +908,19 @@ impl Prepared {
         let mut jump_step = vec![0.0; nd];
         let mut jump_slope = vec![0.0; nd];
         let mut jump_offset = vec![0.0; nd];
-        let mut pass_events = |s: f64, step: &mut [f64], slope: &mut [f64], offset: &mut [f64]| {
-            while next_event <= s {
-                let e = events[event_cursor];
+        let pass_events = |s: f64,
+                           cursor: &mut usize,
+                           next: &mut f64,
+                           step: &mut [f64],
+                           slope: &mut [f64],
+                           offset: &mut [f64]| {
+            while *next <= s {
+                let e = events[*cursor];
                 step[e.row] += e.step;
                 slope[e.row] += e.slope;
                 offset[e.row] += e.slope * e.at;
-                event_cursor += 1;
-                next_event = events.get(event_cursor).map_or(f64::INFINITY, |e| e.at);
+                *cursor += 1;
+                *next = events.get(*cursor).map_or(f64::INFINITY, |e| e.at);
             }
         };
         let (dc, ac) = (&self.static_coef[..], &self.acceleration_coef[..]);
@@ -897,7 +948,9 @@ impl Prepared {
                 count += 1.0;
                 let (k, frac) = locate(s);
                 let past = k == table.rows;
-                pass_kinks(s, ramp_slope, ramp_offset);
+                if next_kink <= s {
+                    pass_kinks(s, &mut kink_cursor, &mut next_kink, ramp_slope, ramp_offset);
+                }
                 let (r0, r1) = load_rows(k);
                 let w = [frac; LANES];
                 for b in 0..nb {
@@ -938,7 +991,16 @@ impl Prepared {
                     }
                 }
                 if corrected {
-                    pass_events(s, &mut jump_step, &mut jump_slope, &mut jump_offset);
+                    if next_event <= s {
+                        pass_events(
+                            s,
+                            &mut event_cursor,
+                            &mut next_event,
+                            &mut jump_step,
+                            &mut jump_slope,
+                            &mut jump_offset,
+                        );
+                    }
                     let out = &mut chunk.correction[..];
                     let jumps = (s, &jump_step[..], &jump_slope[..], &jump_offset[..]);
                     if i == 0 {
@@ -1065,6 +1127,70 @@ mod tests {
             let jump_scale = step[r].abs() + (slope[r] * s).abs() + offset[r].abs();
             assert!((with[r] - (stat + jump)).abs() <= 1e-15 * (scale + jump_scale));
             assert!((without[r] - stat).abs() <= 1e-15 * scale);
+        }
+    }
+
+    /// The step loop compiled for AVX gives the same bits as the baseline build: every
+    /// extreme (value and step) and every history value of every kind of row (the static
+    /// correction with jumps under forces, a shear over the inner support, accelerations), for
+    /// a compile-time block count (20 modes) and the general one (30 modes), with and without
+    /// the static correction. Vector width changes how many values one instruction forms, not
+    /// how any value is formed (no fused multiply-add, no reordering). On a processor without
+    /// AVX both calls take the baseline build and the test shows nothing.
+    #[test]
+    fn the_avx_build_gives_the_baseline_bits() {
+        use crate::dynamics::{ModeSelection, Span, compute_modes};
+        let span = Span {
+            length: 25.0,
+            ei: 1.2e11,
+            mass: 18e3,
+        };
+        let beam = Beam {
+            spans: vec![span, span],
+        };
+        let train = LoadTrain::cars("t", 2, 24.768, 690e3, 4);
+        let outputs = [
+            Output::deflection(12.5),
+            Output::rotation(0.0),
+            Output::bending_moment(25.0),
+            Output::shear(25.0),
+            Output::shear(31.25),
+            Output::reaction(25.0),
+            Output::acceleration(12.5),
+            Output::acceleration(37.5),
+        ];
+        for (count, corrected) in [(20, true), (30, true), (20, false)] {
+            let modes = compute_modes(&beam, &ModeSelection::Count(count)).unwrap();
+            let options = SolverOptions {
+                static_correction: corrected,
+                ..SolverOptions::default()
+            };
+            let prep = prepare(
+                &beam,
+                &modes,
+                &Damping::Uniform(0.02),
+                &train,
+                &outputs,
+                &options,
+            )
+            .unwrap();
+            let speed = 250.0 / 3.6;
+            let (dt, steps) = prep.steps(speed, &options).unwrap();
+            let rows = prep.static_rows.len() + prep.acceleration_rows.len();
+            let mut dispatched = vec![vec![0.0; steps + 1]; rows];
+            let mut baseline = vec![vec![0.0; steps + 1]; rows];
+            let a = prep.run_rows(speed, dt, steps, Some(&mut dispatched), -0.3);
+            let b = prep.run_rows_any(speed, dt, steps, Some(&mut baseline), -0.3);
+            let bits = |r: &Running| (r.max.0.to_bits(), r.max.1, r.min.0.to_bits(), r.min.1);
+            assert_eq!(
+                a.iter().map(bits).collect::<Vec<_>>(),
+                b.iter().map(bits).collect::<Vec<_>>()
+            );
+            for (x, y) in dispatched.iter().zip(&baseline) {
+                assert!(x.iter().zip(y).all(|(u, v)| u.to_bits() == v.to_bits()));
+            }
+            // Not a vacuous comparison: the rows moved.
+            assert!(a.iter().all(|r| r.max.0 > r.min.0));
         }
     }
 
