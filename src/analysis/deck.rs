@@ -8,6 +8,7 @@
 //! computation; the named evaluation points and their DAF checks are untouched by it.
 
 use super::{OutputExtreme, Progress};
+use crate::dynamics::output::{larger, smaller};
 use crate::dynamics::{
     self, AnalysisError, Modes, Output, Quantity, QuantityPeaks, StaticExtremes,
 };
@@ -295,28 +296,12 @@ pub fn deck_envelope(
                 None => here,
                 Some(b) => DeckPoint {
                     x: b.x,
-                    max: if here.max.value > b.max.value {
-                        here.max
-                    } else {
-                        b.max
-                    },
-                    min: if here.min.value < b.min.value {
-                        here.min
-                    } else {
-                        b.min
-                    },
+                    max: larger(b.max, here.max, |e| e.value),
+                    min: smaller(b.min, here.min, |e| e.value),
                     crawl: match (b.crawl, here.crawl) {
                         (Some(a), Some(c)) => Some(CrawlEnvelope {
-                            max: if c.max.value > a.max.value {
-                                c.max
-                            } else {
-                                a.max
-                            },
-                            min: if c.min.value < a.min.value {
-                                c.min
-                            } else {
-                                a.min
-                            },
+                            max: larger(a.max, c.max, |e| e.value),
+                            min: smaller(a.min, c.min, |e| e.value),
                         }),
                         (a, c) => a.or(c),
                     },

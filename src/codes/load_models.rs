@@ -24,6 +24,7 @@
 
 use super::{CodeError, positive};
 use crate::dynamics::hermite::HermiteField;
+use crate::dynamics::output::{larger, smaller};
 use crate::dynamics::statics::influence_lines;
 use crate::dynamics::{AnalysisError, Beam, Quantity};
 use serde::{Deserialize, Serialize};
@@ -101,16 +102,8 @@ impl ModelExtremes {
     /// The envelope of two: the larger maximum and the smaller minimum (`self` on a tie).
     pub fn merge(&self, other: &ModelExtremes) -> ModelExtremes {
         ModelExtremes {
-            max: if other.max.value > self.max.value {
-                other.max
-            } else {
-                self.max
-            },
-            min: if other.min.value < self.min.value {
-                other.min
-            } else {
-                self.min
-            },
+            max: larger(self.max, other.max, |p| p.value),
+            min: smaller(self.min, other.min, |p| p.value),
         }
     }
 

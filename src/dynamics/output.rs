@@ -139,10 +139,25 @@ pub struct Extreme {
     pub head: f64,
 }
 
-/// `b` where `key(b)` exceeds `key(a)`, else `a`: the envelope step of [`Extremes::merge`] and
-/// [`StaticExtremes::merge`], keeping the first on a tie.
-fn first_unless_exceeded<T>(a: T, b: T, key: impl Fn(&T) -> f64) -> T {
-    if key(&b) > key(&a) { b } else { a }
+/// Of two signed maxima, `second` where its `value` exceeds that of `first`, else `first`
+/// (the first on a tie or a NaN): the envelope step of every fold of extremes (over sides,
+/// speeds, positions and trains).
+pub(crate) fn larger<T>(first: T, second: T, value: impl Fn(&T) -> f64) -> T {
+    if value(&second) > value(&first) {
+        second
+    } else {
+        first
+    }
+}
+
+/// Of two signed minima, `second` where its `value` undercuts that of `first`, else `first`
+/// (the first on a tie or a NaN); see [`larger`].
+pub(crate) fn smaller<T>(first: T, second: T, value: impl Fn(&T) -> f64) -> T {
+    if value(&second) < value(&first) {
+        second
+    } else {
+        first
+    }
 }
 
 /// Signed maximum and minimum of one output during one passage.
@@ -156,8 +171,8 @@ impl Extremes {
     /// The envelope of two: the larger maximum and the smaller minimum (the first on a tie).
     pub fn merge(&self, other: &Extremes) -> Extremes {
         Extremes {
-            max: first_unless_exceeded(self.max, other.max, |e| e.value),
-            min: first_unless_exceeded(self.min, other.min, |e| -e.value),
+            max: larger(self.max, other.max, |e| e.value),
+            min: smaller(self.min, other.min, |e| e.value),
         }
     }
 
@@ -198,8 +213,8 @@ impl StaticExtremes {
     /// The envelope of two: the larger maximum and the smaller minimum (the first on a tie).
     pub fn merge(&self, other: &StaticExtremes) -> StaticExtremes {
         StaticExtremes {
-            max: first_unless_exceeded(self.max, other.max, |e| e.value),
-            min: first_unless_exceeded(self.min, other.min, |e| -e.value),
+            max: larger(self.max, other.max, |e| e.value),
+            min: smaller(self.min, other.min, |e| e.value),
         }
     }
 
@@ -282,6 +297,28 @@ pub fn envelope<'a>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The envelope step of every fold: the strictly larger maximum and the strictly smaller
+    /// minimum win; a tie, zeros of both signs and a NaN on either side keep the first (so a
+    /// fold keeps the first speed, position or train that reaches an extreme).
+    #[test]
+    fn larger_and_smaller_keep_the_first_unless_beaten() {
+        let v = |e: &(f64, char)| e.0;
+        assert_eq!(larger((1.0, 'a'), (2.0, 'b'), v), (2.0, 'b'));
+        assert_eq!(larger((2.0, 'a'), (1.0, 'b'), v), (2.0, 'a'));
+        assert_eq!(smaller((1.0, 'a'), (2.0, 'b'), v), (1.0, 'a'));
+        assert_eq!(smaller((2.0, 'a'), (-1.0, 'b'), v), (-1.0, 'b'));
+        for (a, b) in [
+            (3.0, 3.0),
+            (0.0, -0.0),
+            (-0.0, 0.0),
+            (1.0, f64::NAN),
+            (f64::NAN, 1.0),
+        ] {
+            assert_eq!(larger((a, 'a'), (b, 'b'), v).1, 'a', "{a} {b}");
+            assert_eq!(smaller((a, 'a'), (b, 'b'), v).1, 'a', "{a} {b}");
+        }
+    }
 
     fn ex(max: f64, tmax: f64, min: f64, tmin: f64) -> Extremes {
         Extremes {

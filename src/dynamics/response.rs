@@ -14,7 +14,8 @@ use super::loads::LoadTrain;
 use super::modes::Modes;
 use super::options::{Damping, SolverOptions};
 use super::output::{
-    Extremes, Output, Quantity, StaticExtremes, SweepExtreme, SweepExtremes, daf, envelope,
+    Extremes, Output, Quantity, StaticExtremes, SweepExtreme, SweepExtremes, daf, envelope, larger,
+    smaller,
 };
 use super::statics::StaticPeak;
 use rayon::prelude::*;
@@ -524,12 +525,8 @@ fn speed_peaks(speed: f64, outputs: &[Output], extremes: &[Extremes]) -> SpeedPe
                 min: at(&e.min),
             }),
             Some(q) => {
-                if e.max.value > q.max.value {
-                    q.max = at(&e.max);
-                }
-                if e.min.value < q.min.value {
-                    q.min = at(&e.min);
-                }
+                q.max = larger(q.max, at(&e.max), |p| p.value);
+                q.min = smaller(q.min, at(&e.min), |p| p.value);
             }
         }
     }
@@ -559,16 +556,8 @@ pub fn sweep_envelope(
         a.into_iter()
             .zip(b)
             .map(|(a, b)| SweepExtremes {
-                max: if b.max.value > a.max.value {
-                    b.max
-                } else {
-                    a.max
-                },
-                min: if b.min.value < a.min.value {
-                    b.min
-                } else {
-                    a.min
-                },
+                max: larger(a.max, b.max, |e| e.value),
+                min: smaller(a.min, b.min, |e| e.value),
             })
             .collect()
     };
