@@ -49,9 +49,77 @@ impl StepCoefficients {
     }
 }
 
+/// The response (q, v) at time `h` s of an oscillator at rest (`omega` rad/s, `zeta`) to the
+/// unit ramp load p(tau) = tau (per unit modal mass and per second): what a corner of the
+/// load inside a step adds to the step's end state beyond the step's linear load. Closed form
+/// (Chopra 2012, Table 5.2.1: h times the coefficient of p1) for zeta < 1; for omega h < 0.01
+/// where the closed form loses digits to cancellation, the Taylor series q = h³/6 - zeta omega
+/// h⁴/12 + (4 zeta² - 1) omega² h⁵/120 + zeta (4 - 8 zeta²) omega³ h⁶/720 and its derivative
+/// (from q''' = 1 - 2 zeta omega q'' - omega² q' at rest); the state-transition matrix for
+/// zeta >= 1.
+pub fn ramp_response(omega: f64, zeta: f64, h: f64) -> (f64, f64) {
+    let x = omega * h;
+    if zeta >= 1.0 {
+        let c = StepCoefficients::new(omega, zeta, h);
+        (h * c.b[0][1], h * c.b[1][1])
+    } else if x < 0.01 {
+        let (h2, h3) = (h * h, h * h * h);
+        let c5 = (4.0 * zeta * zeta - 1.0) * omega * omega;
+        let c6 = zeta * (4.0 - 8.0 * zeta * zeta) * omega * omega * omega;
+        (
+            h3 / 6.0 - zeta * omega * h3 * h / 12.0 + c5 * h3 * h2 / 120.0 + c6 * h3 * h3 / 720.0,
+            h2 / 2.0 - zeta * omega * h3 / 3.0 + c5 * h2 * h2 / 24.0 + c6 * h3 * h2 / 120.0,
+        )
+    } else {
+        let root = (1.0 - zeta * zeta).sqrt();
+        let wd = omega * root;
+        let e = (-zeta * x).exp();
+        let (s, c) = (wd * h).sin_cos();
+        let k = omega * omega;
+        let q = h
+            * (1.0 - 2.0 * zeta / x
+                + e * ((2.0 * zeta * zeta - 1.0) / (wd * h) * s + 2.0 * zeta / x * c))
+            / k;
+        let v = (1.0 - e * (zeta / root * s + c)) / k;
+        (q, v)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The ramp response against the state-transition matrix, on both sides of the series'
+    /// switch, over- and undamped: h times the coefficient of p1, to 1e-9 of its size (the
+    /// series' truncation at omega h = 0.01 is about 1e-11 of it).
+    #[test]
+    fn ramp_response_is_h_times_the_coefficient_of_p1() {
+        for (w, z) in [
+            (42.5, 0.02),
+            (4467.0, 0.02),
+            (7.3, 0.0),
+            (30.0, 1.5),
+            (300.0, 0.3),
+        ] {
+            for x in [1e-6, 0.005, 0.0099, 0.0101, 0.3, 1.0, 2.5] {
+                let h = x / w;
+                let c = StepCoefficients::new(w, z, h);
+                let (q, v) = ramp_response(w, z, h);
+                let (wq, wv) = (h * c.b[0][1], h * c.b[1][1]);
+                assert!(
+                    (q - wq).abs() <= 1e-9 * wq.abs(),
+                    "q {q} vs {wq} at {w} {z} {x}"
+                );
+                assert!(
+                    (v - wv).abs() <= 1e-9 * wv.abs(),
+                    "v {v} vs {wv} at {w} {z} {x}"
+                );
+            }
+        }
+        // Against the plain physics for a tiny step: q = h³/6, v = h²/2.
+        let (q, v) = ramp_response(10.0, 0.05, 1e-4);
+        assert!((q / (1e-12 / 6.0) - 1.0).abs() < 1e-3 && (v / 0.5e-8 - 1.0).abs() < 1e-3);
+    }
 
     #[test]
     fn matches_closed_form_nigam_jennings_coefficients() {

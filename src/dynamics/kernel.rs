@@ -20,11 +20,11 @@
 use super::beam::Beam;
 use super::error::AnalysisError;
 use super::hermite::Break;
-use super::integrate::StepCoefficients;
+use super::integrate::{StepCoefficients, ramp_response};
 use super::loads::LoadTrain;
 use super::modes::Modes;
 use super::options::{Damping, SolverOptions};
-use super::output::{Extreme, Extremes, Output, Quantity, StaticExtremes};
+use super::output::{Extreme, Extremes, Output, Quantity, StaticExtremes, larger, smaller};
 use super::statics::{Side, check_crawl, crawl_extremes, influence_lines};
 use super::table::{LANES, Lane, LoadTable, add, correction_table, mul, sub, to_lanes};
 use rayon::prelude::*;
@@ -110,6 +110,63 @@ impl Running {
     }
 }
 
+/// Signed extremes of an acceleration row found between steps, at the instants a point force
+/// enters or leaves the beam: (largest value, its time s), (smallest value, its time s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Between {
+    max: (f64, f64),
+    min: (f64, f64),
+}
+
+impl Between {
+    /// Before any kink: every value exceeds the maximum and undercuts the minimum.
+    const START: Between = Between {
+        max: (f64::NEG_INFINITY, 0.0),
+        min: (f64::INFINITY, 0.0),
+    };
+}
+
+/// The modal accelerations at fraction `theta` of a step of `dt` s into `out`, from the block
+/// states at the step's start (`before`) and end (`after`) and the exact modal load `p` at
+/// that instant: the modal displacement and velocity by the cubic Hermite interpolation of
+/// the two ends (their error is of order (omega dt)^4 and (omega dt)^3, about 1e-4 of the
+/// highest mode's share at 20 samples per period), then a = p - 2 zeta omega v - omega² q.
+fn accelerations_between(
+    blocks: &[BlockCoef],
+    before: &[BlockState],
+    after: &[BlockState],
+    p: &[Lane],
+    theta: f64,
+    dt: f64,
+    out: &mut [Lane],
+) {
+    let (t, t2, t3) = (theta, theta * theta, theta * theta * theta);
+    let (h00, h10, h01, h11) = (
+        2.0 * t3 - 3.0 * t2 + 1.0,
+        (t3 - 2.0 * t2 + t) * dt,
+        -2.0 * t3 + 3.0 * t2,
+        (t3 - t2) * dt,
+    );
+    let (d00, d10, d01, d11) = (
+        (6.0 * t2 - 6.0 * t) / dt,
+        3.0 * t2 - 4.0 * t + 1.0,
+        (-6.0 * t2 + 6.0 * t) / dt,
+        3.0 * t2 - 2.0 * t,
+    );
+    for b in 0..out.len() {
+        let (c, x, y) = (&blocks[b], &before[b], &after[b]);
+        let q = add(
+            add(mul([h00; LANES], x.q), mul([h10; LANES], x.v)),
+            add(mul([h01; LANES], y.q), mul([h11; LANES], y.v)),
+        );
+        let v = add(
+            add(mul([d00; LANES], x.q), mul([d10; LANES], x.v)),
+            add(mul([d01; LANES], y.q), mul([d11; LANES], y.v)),
+        );
+        out[b] = sub(sub(p[b], mul(c.cd, v)), mul(c.ck, q));
+    }
+}
+
 /// A break of the exact static value of static-type row `row` as a point force passes a break
 /// of its influence line: from head position `at` on, the value holds `step` + `slope` x (s -
 /// at) more (see [`correction_table`]).
@@ -120,6 +177,10 @@ struct JumpEvent {
     step: f64,
     slope: f64,
 }
+
+/// The running extremes of every row at the steps, in row order, and of every acceleration row
+/// between steps (at the kinks of the modal load).
+type Extrema = (Vec<Running>, Vec<Between>);
 
 /// History buffers of the rows, `[row][step]` (static-type rows first, then acceleration rows).
 type Record<'a> = Option<&'a mut [Vec<f64>]>;
@@ -678,7 +739,9 @@ impl Prepared {
         } else {
             Vec::new()
         };
-        let running = self.run_rows(speed, dt, steps, record.then_some(&mut rows[..]), head0);
+        let (running, between) =
+            self.run_rows(speed, dt, steps, record.then_some(&mut rows[..]), head0);
+        let nd = self.static_rows.len();
         let extreme = |(v, i): (f64, usize)| {
             let time = i as f64 * dt;
             Extreme {
@@ -697,11 +760,21 @@ impl Prepared {
         let mut histories: Vec<Vec<f64>> =
             vec![Vec::new(); if record { self.outputs.len() } else { 0 }];
         let mut seen = vec![false; self.outputs.len()];
+        let at = |(value, time): (f64, f64)| Extreme {
+            value,
+            time,
+            head: speed * time,
+        };
         for (r, (&k, run)) in order.iter().zip(running).enumerate() {
-            let e = Extremes {
+            let mut e = Extremes {
                 max: extreme(run.max),
                 min: extreme(run.min),
             };
+            // An acceleration row's extreme between steps, where it beats the samples.
+            if let Some(b) = r.checked_sub(nd).map(|a| between[a]) {
+                e.max = larger(e.max, at(b.max), |x| x.value);
+                e.min = smaller(e.min, at(b.min), |x| x.value);
+            }
             let history = if record {
                 std::mem::take(&mut rows[r])
             } else {
@@ -726,7 +799,8 @@ impl Prepared {
         (extremes, histories)
     }
 
-    /// The running extremes of every row, in row order.
+    /// The running extremes of every row, in row order, and of every acceleration row between
+    /// steps.
     fn run_rows(
         &self,
         speed: f64,
@@ -734,7 +808,7 @@ impl Prepared {
         steps: usize,
         record: Record<'_>,
         head0: f64,
-    ) -> Vec<Running> {
+    ) -> Extrema {
         // Where the processor has AVX, the same loop compiled for it: lane blocks of four
         // modes fill one register instead of two, and every value is formed by the same
         // operations in the same order (AVX has no fused multiply-add), so the results are the
@@ -758,7 +832,7 @@ impl Prepared {
         steps: usize,
         record: Record<'_>,
         head0: f64,
-    ) -> Vec<Running> {
+    ) -> Extrema {
         self.run_rows_any(speed, dt, steps, record, head0)
     }
 
@@ -771,7 +845,7 @@ impl Prepared {
         steps: usize,
         record: Record<'_>,
         head0: f64,
-    ) -> Vec<Running> {
+    ) -> Extrema {
         // A compile-time block count lets the compiler unroll the mode loops for the usual
         // cases (up to 24 modes); 0 is the general case.
         match self.table.blocks {
@@ -798,7 +872,7 @@ impl Prepared {
         steps: usize,
         mut record: Record<'_>,
         head0: f64,
-    ) -> Vec<Running> {
+    ) -> Extrema {
         let nb = if NB > 0 { NB } else { self.table.blocks };
         let nd = self.static_rows.len();
         let na = self.acceleration_rows.len();
@@ -931,6 +1005,25 @@ impl Prepared {
             correction: vec![[0.0; CHUNK]; if corrected { nd } else { 0 }],
         };
         let mut values = [0.0; CHUNK];
+        // Where a point force enters or leaves the beam the modal load has a corner, and so
+        // has every acceleration: a peak there falls between two samples and a sampled peak
+        // reads it up to half a step's change low. At each such instant (the table's kinks)
+        // the acceleration rows are also evaluated, from the two states around it and the
+        // exact modal load there (see [`accelerations_between`]).
+        let mut between = vec![Between::START; na];
+        let mut prev_s = head0;
+        let mut before = vec![
+            BlockState {
+                q: zero,
+                v: zero,
+                p0: zero,
+            };
+            nb
+        ];
+        let (mut pre_slope, mut pre_offset) = (vec![zero; nb], vec![zero; nb]);
+        let (mut p_at, mut acc_at) = (vec![zero; nb], vec![zero; nb]);
+        // What the corners passed in a step add to its end state (see below).
+        let (mut corner_q, mut corner_v) = (vec![zero; nb], vec![zero; nb]);
         let mut first = 0;
         let mut count = 0.0;
         while first <= steps {
@@ -948,8 +1041,37 @@ impl Prepared {
                 count += 1.0;
                 let (k, frac) = locate(s);
                 let past = k == table.rows;
+                let kinked = i > 0 && next_kink <= s;
+                let kinks_from = kink_cursor;
+                if kinked && na > 0 {
+                    before.copy_from_slice(state);
+                    pre_slope.copy_from_slice(ramp_slope);
+                    pre_offset.copy_from_slice(ramp_offset);
+                }
                 if next_kink <= s {
                     pass_kinks(s, &mut kink_cursor, &mut next_kink, ramp_slope, ramp_offset);
+                }
+                if kinked {
+                    // The step takes the modal load linear between its ends, but a corner at
+                    // fraction theta of it adds the ramp sigma (tau - tau_k) from there on
+                    // (sigma = the kink's slope x v, per second): the end state gains the
+                    // response to that ramp over the rest of the step, less the response to
+                    // the part of it the linear load already holds, sigma (1 - theta) over the
+                    // whole step. So a step with a force entering or leaving the beam is exact
+                    // as well.
+                    corner_q.fill(zero);
+                    corner_v.fill(zero);
+                    for (at, slopes) in &kinks[kinks_from..kink_cursor] {
+                        let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
+                        let rest = (1.0 - theta) * dt;
+                        for (n, c) in coef.iter().enumerate() {
+                            let (b, j) = (n / LANES, n % LANES);
+                            let sigma = slopes[b][j] * speed;
+                            let (rq, rv) = ramp_response(self.omegas[n], self.zetas[n], rest);
+                            corner_q[b][j] += sigma * (rq - rest * c.b[0][1]);
+                            corner_v[b][j] += sigma * (rv - rest * c.b[1][1]);
+                        }
+                    }
                 }
                 let (r0, r1) = load_rows(k);
                 let w = [frac; LANES];
@@ -968,14 +1090,18 @@ impl Prepared {
                         st.p0 = p;
                         (sub(zero, mul(c.inv_k, p)), p)
                     } else {
-                        let q = add(
+                        let mut q = add(
                             add(mul(c.a00, st.q), mul(c.a01, st.v)),
                             add(mul(c.b00, st.p0), mul(c.b01, p)),
                         );
-                        let v = add(
+                        let mut v = add(
                             add(mul(c.a10, st.q), mul(c.a11, st.v)),
                             add(mul(c.b10, st.p0), mul(c.b11, p)),
                         );
+                        if kinked {
+                            q = add(q, corner_q[b]);
+                            v = add(v, corner_v[b]);
+                        }
                         st.q = q;
                         st.v = v;
                         st.p0 = p;
@@ -990,6 +1116,53 @@ impl Prepared {
                         modes_acc[b * LANES + j][t] = acc[j];
                     }
                 }
+                if kinked && na > 0 {
+                    // The kinks passed in this step, each at fraction theta of it: the modal
+                    // load there with the ramps of the kinks up to it, then every
+                    // acceleration row's value.
+                    for (at, slopes) in &kinks[kinks_from..kink_cursor] {
+                        for b in 0..nb {
+                            pre_slope[b] = add(pre_slope[b], slopes[b]);
+                            pre_offset[b] = add(pre_offset[b], mul(slopes[b], [*at; LANES]));
+                        }
+                        let (ka, fa) = locate(*at);
+                        let (a0, a1) = load_rows(ka);
+                        for b in 0..nb {
+                            let ramp = if ka == table.rows {
+                                zero
+                            } else {
+                                sub(mul(pre_slope[b], [*at; LANES]), pre_offset[b])
+                            };
+                            p_at[b] = add(add(a0[b], mul([fa; LANES], sub(a1[b], a0[b]))), ramp);
+                        }
+                        let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
+                        accelerations_between(
+                            blocks,
+                            &before,
+                            state,
+                            &p_at,
+                            theta,
+                            dt,
+                            &mut acc_at,
+                        );
+                        let time = ((i - 1) as f64 + theta) * dt;
+                        for (r, e) in between.iter_mut().enumerate() {
+                            let coef = &ac[r * nb..(r + 1) * nb];
+                            let mut sum = mul(coef[0], acc_at[0]);
+                            for b in 1..nb {
+                                sum = add(sum, mul(coef[b], acc_at[b]));
+                            }
+                            let value = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+                            if value > e.max.0 {
+                                e.max = (value, time);
+                            }
+                            if value < e.min.0 {
+                                e.min = (value, time);
+                            }
+                        }
+                    }
+                }
+                prev_s = s;
                 if corrected {
                     if next_event <= s {
                         pass_events(
@@ -1033,7 +1206,7 @@ impl Prepared {
             }
             first += n;
         }
-        running
+        (running, between)
     }
 }
 
@@ -1179,13 +1352,19 @@ mod tests {
             let rows = prep.static_rows.len() + prep.acceleration_rows.len();
             let mut dispatched = vec![vec![0.0; steps + 1]; rows];
             let mut baseline = vec![vec![0.0; steps + 1]; rows];
-            let a = prep.run_rows(speed, dt, steps, Some(&mut dispatched), -0.3);
-            let b = prep.run_rows_any(speed, dt, steps, Some(&mut baseline), -0.3);
+            let (a, a_between) = prep.run_rows(speed, dt, steps, Some(&mut dispatched), -0.3);
+            let (b, b_between) = prep.run_rows_any(speed, dt, steps, Some(&mut baseline), -0.3);
             let bits = |r: &Running| (r.max.0.to_bits(), r.max.1, r.min.0.to_bits(), r.min.1);
             assert_eq!(
                 a.iter().map(bits).collect::<Vec<_>>(),
                 b.iter().map(bits).collect::<Vec<_>>()
             );
+            let between_bits = |r: &Between| [r.max.0, r.max.1, r.min.0, r.min.1].map(f64::to_bits);
+            assert_eq!(
+                a_between.iter().map(between_bits).collect::<Vec<_>>(),
+                b_between.iter().map(between_bits).collect::<Vec<_>>()
+            );
+            assert!(a_between.iter().all(|r| r.max.0 > r.min.0));
             for (x, y) in dispatched.iter().zip(&baseline) {
                 assert!(x.iter().zip(y).all(|(u, v)| u.to_bits() == v.to_bits()));
             }

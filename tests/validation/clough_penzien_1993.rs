@@ -174,10 +174,13 @@ fn the_time_step_rule_states_the_correction() {
 /// at mid-span and at the quarter point, the shear at the quarter point and at the left
 /// support, the left reaction; 3 modes with the correction against 50 modes with it, at a crawl
 /// (1 m/s) and at the resonance v = f1 x 24.768 m (603 km/h). Same fixed step in both (the
-/// recurrence is exact for a load linear in the step), so only the truncation differs:
-/// within 0.5 % of the 50-mode peak (measured: 2e-5 at the crawl; at resonance 0.05 % and
-/// 0.11 % for the moments, 0.44 % for the support shear and the reaction). One exception: at
-/// resonance the quarter-point shear from 3 modes is 0.59 % below 50 modes, the inertia the
+/// recurrence is exact for a load linear in the step, and for a step holding a force's entry
+/// or exit), fine enough that the 50-mode peaks no longer move with it (12.5 µs: at 50 µs
+/// the 50-mode support shear, which weights mode n by n³, read 0.5 % low between samples), so
+/// only the truncation differs: within 0.5 % of the 50-mode peak (measured: 2e-5 at the
+/// crawl; at resonance 0.05 % and 0.11 % for the moments, 0.19 % for the support shear and
+/// the reaction). One exception: at
+/// resonance the quarter-point shear from 3 modes is 0.54 % below 50 modes, the inertia the
 /// omitted modes carry (the forces 6.19 m apart excite 27 Hz and its harmonics against
 /// f4 = 108 Hz, and the shear weights mode n by n³), so there 5 modes are required (0.28 %).
 /// Without the correction the 3-mode shear misses its static part by far more than that
@@ -195,7 +198,7 @@ fn moments_and_shears_from_three_modes_match_fifty_with_the_correction() {
         Output::shear(0.0),
         Output::reaction(0.0),
     ];
-    for (speed, dt) in [(1.0, 2e-3), (F1 * 24.768, 5e-5)] {
+    for (speed, dt) in [(1.0, 2e-3), (F1 * 24.768, 1.25e-5)] {
         let run = |modes: &Modes, correction: bool| {
             let opts = SolverOptions {
                 time_step: Some(dt),

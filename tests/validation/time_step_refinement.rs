@@ -1,21 +1,22 @@
 //! The time-step rule against a four times finer step: what a sampled peak loses.
 //!
-//! Each mode is advanced exactly for a load linear within a step (Nigam and Jennings 1969), so
-//! a finer step changes a result only through the load's sampling and through where the
-//! samples fall on the response: a peak is the largest sampled value, and a component of
-//! frequency f sampled every dt can read up to 1 - cos(pi f dt) of its amplitude low (1.2 %
-//! at 20 samples per period). The rule (dt at most 1 / (20 f_max), f_max the highest included
-//! mode) is measured here against dt / 4 on the benchmark bridge: two continuous 25 m spans,
-//! f1 = 6.77 Hz, m = 18 t/m, 2 % damping; 10 cars of 24.768 m and 690 kN with 8 forces each;
-//! peak |acceleration| and |deflection| at both mid-spans.
+//! Each mode is advanced exactly for a load linear within a step (Nigam and Jennings 1969),
+//! and a step that holds a corner of the load (a force entering or leaving the beam) exactly
+//! too, so a finer step changes a result only through the load's sampling and through where
+//! the samples fall on the response: a smooth peak is the largest sampled value, and a
+//! component of frequency f sampled every dt can read up to 1 - cos(pi f dt) of its amplitude
+//! low (1.2 % at 20 samples per period); a peak at a corner is evaluated at the corner. The
+//! rule (dt at most 1 / (20 f_max), f_max the highest included mode) is measured here against
+//! dt / 4 on the benchmark bridge: two continuous 25 m spans, f1 = 6.77 Hz, m = 18 t/m, 2 %
+//! damping; 10 cars of 24.768 m and 690 kN with 8 forces each; peak |acceleration| and
+//! |deflection| at both mid-spans.
 //!
-//! Modes to 30 Hz (3 modes, 27.08 Hz the highest) over 20 to 600 km/h every 1 km/h: the
-//! sweep's largest acceleration, what a check reads, is within 0.5 % of the finer step, and so
-//! is every deflection; a speed's own peak acceleration is not always (the README states up to
-//! 2.9 %, at speeds where the acceleration is a small part of the sweep's largest), which is
-//! why the rule keeps 20 samples per period, and the test holds the README to that. Twenty
-//! modes (711 Hz) over 400 to 600 km/h every 20 km/h (short passages, to keep the test short):
-//! every speed's peak acceleration within 0.5 % of the finer step.
+//! Modes to 30 Hz (3 modes, 27.08 Hz the highest) over 20 to 600 km/h every 1 km/h: every
+//! speed's peak acceleration within 0.5 % of the finer step (docs/method.md states 0.18 %; it
+//! was 2.9 % at 173 km/h before the corners were exact: the instant the last forces leave the
+//! beam), the sweep's largest within 0.05 % and every deflection within 0.06 %. Twenty modes
+//! (711 Hz) over 400 to 600 km/h every 20 km/h (short passages, to keep the test short): every
+//! speed's peak acceleration within 0.5 % of the finer step.
 
 use crate::support::{beam, ei_for_f1};
 use guideway::dynamics::*;
@@ -69,7 +70,7 @@ fn compare(coarse: &SweepResult, fine: &SweepResult) -> ((f64, f64), f64, f64) {
 }
 
 #[test]
-fn three_modes_the_sweeps_largest_acceleration_holds_a_speeds_own_peak_may_not() {
+fn three_modes_every_speeds_peak_acceleration_holds() {
     let speeds: Vec<f64> = (20..=600).map(f64::from).collect();
     let coarse = sweep_at(&ModeSelection::default(), &speeds, 20.0);
     let fine = sweep_at(&ModeSelection::default(), &speeds, 80.0);
@@ -82,16 +83,11 @@ fn three_modes_the_sweeps_largest_acceleration_holds_a_speeds_own_peak_may_not()
         largest * 100.0,
         deflection * 100.0
     );
-    // Within 0.5 %, and the figures docs/method.md states: 0.2 % and less than 0.06 %.
-    assert!(largest <= 0.0025, "sweep's largest acceleration {largest}");
+    // Within 0.5 %, and the figures docs/method.md states (0.18 %, 0.03 %, under 0.06 %,
+    // measured 0.175 %, 0.033 %, 0.055 %) to their printed precision.
+    assert!(worst <= 0.002, "peak acceleration {worst} at {at} km/h");
+    assert!(largest <= 0.0005, "sweep's largest acceleration {largest}");
     assert!(deflection < 0.0006, "deflection {deflection}");
-    // The README's figure for a speed's own peak (2.9 %, at 173 km/h; measured 2.95 %): the
-    // band holds the stated figure to its printed precision with room for round-off, and
-    // fails if the rule improves or worsens, so the README must follow.
-    assert!(
-        (0.025..=0.033).contains(&worst) && (170.0..=176.0).contains(&at),
-        "a speed's peak acceleration: {worst} at {at} km/h"
-    );
 }
 
 #[test]
