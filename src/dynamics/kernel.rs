@@ -1090,18 +1090,14 @@ impl Prepared {
                         st.p0 = p;
                         (sub(zero, mul(c.inv_k, p)), p)
                     } else {
-                        let mut q = add(
+                        let q = add(
                             add(mul(c.a00, st.q), mul(c.a01, st.v)),
                             add(mul(c.b00, st.p0), mul(c.b01, p)),
                         );
-                        let mut v = add(
+                        let v = add(
                             add(mul(c.a10, st.q), mul(c.a11, st.v)),
                             add(mul(c.b10, st.p0), mul(c.b11, p)),
                         );
-                        if kinked {
-                            q = add(q, corner_q[b]);
-                            v = add(v, corner_v[b]);
-                        }
                         st.q = q;
                         st.v = v;
                         st.p0 = p;
@@ -1114,6 +1110,22 @@ impl Prepared {
                     for j in 0..LANES {
                         modes_z[b * LANES + j][t] = z[j];
                         modes_acc[b * LANES + j][t] = acc[j];
+                    }
+                }
+                if kinked {
+                    // The corners' part of the end state, added apart from the loop above so
+                    // that the loop stays as lean as a step without a corner; then the step's
+                    // modal vectors again.
+                    for b in 0..nb {
+                        let (c, st) = (&blocks[b], &mut state[b]);
+                        st.q = add(st.q, corner_q[b]);
+                        st.v = add(st.v, corner_v[b]);
+                        let z = sub(st.q, mul(c.inv_k, st.p0));
+                        let acc = sub(sub(st.p0, mul(c.cd, st.v)), mul(c.ck, st.q));
+                        for j in 0..LANES {
+                            modes_z[b * LANES + j][t] = z[j];
+                            modes_acc[b * LANES + j][t] = acc[j];
+                        }
                     }
                 }
                 if kinked && na > 0 {
