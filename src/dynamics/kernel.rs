@@ -110,8 +110,10 @@ impl Running {
     }
 }
 
-/// Signed extremes of an acceleration row found between steps, at the instants a point force
-/// enters or leaves the beam: (largest value, its time s), (smallest value, its time s).
+/// Signed extremes of a row found between steps: of an acceleration row at the instants a
+/// point force enters or leaves the beam, of a static-type row at the instants a force passes
+/// a break of its influence line (both sides of a jump): (largest value, its time s),
+/// (smallest value, its time s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Between {
     max: (f64, f64),
@@ -119,19 +121,69 @@ struct Between {
 }
 
 impl Between {
-    /// Before any kink: every value exceeds the maximum and undercuts the minimum.
+    /// Before any instant: every value exceeds the maximum and undercuts the minimum.
     const START: Between = Between {
         max: (f64::NEG_INFINITY, 0.0),
         min: (f64::INFINITY, 0.0),
     };
+
+    /// Takes `value` at `time` s where it beats an extreme (the first on a tie).
+    fn take(&mut self, value: f64, time: f64) {
+        if value > self.max.0 {
+            self.max = (value, time);
+        }
+        if value < self.min.0 {
+            self.min = (value, time);
+        }
+    }
 }
 
-/// The modal accelerations at fraction `theta` of a step of `dt` s into `out`, from the block
-/// states at the step's start (`before`) and end (`after`) and the exact modal load `p` at
-/// that instant: the modal displacement and velocity by the cubic Hermite interpolation of
-/// the two ends (their error is of order (omega dt)^4 and (omega dt)^3, about 1e-4 of the
-/// highest mode's share at 20 samples per period), then a = p - 2 zeta omega v - omega² q.
-fn accelerations_between(
+/// The cubic Hermite weights at fraction `theta` of a step of `dt` s: of the start's value and
+/// slope and the end's value and slope, for the value (`[0]`) and for the derivative (`[1]`).
+fn hermite_weights(theta: f64, dt: f64) -> [[f64; 4]; 2] {
+    let (t, t2, t3) = (theta, theta * theta, theta * theta * theta);
+    [
+        [
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            (t3 - 2.0 * t2 + t) * dt,
+            -2.0 * t3 + 3.0 * t2,
+            (t3 - t2) * dt,
+        ],
+        [
+            (6.0 * t2 - 6.0 * t) / dt,
+            3.0 * t2 - 4.0 * t + 1.0,
+            (-6.0 * t2 + 6.0 * t) / dt,
+            3.0 * t2 - 2.0 * t,
+        ],
+    ]
+}
+
+/// The Hermite combination `w` of a block's states at a step's start `x` and end `y`.
+#[inline(always)]
+fn hermite(w: &[f64; 4], x: &BlockState, y: &BlockState) -> Lane {
+    add(
+        add(mul([w[0]; LANES], x.q), mul([w[1]; LANES], x.v)),
+        add(mul([w[2]; LANES], y.q), mul([w[3]; LANES], y.v)),
+    )
+}
+
+/// What [`modal_between`] forms at an instant inside a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Modal {
+    /// The modal accelerations p - 2 zeta omega v - omega² q.
+    Accelerations,
+    /// The modal vectors q - p / omega² of the static-type rows (with the static correction).
+    Vectors,
+}
+
+/// The modal accelerations or vectors (`what`) at fraction `theta` of a step of `dt` s into
+/// `out`, from the block states at the step's start (`before`) and end (`after`) and the
+/// exact modal load `p` at that instant: the modal displacement and velocity by the cubic
+/// Hermite interpolation of the two ends (their error is of order (omega dt)^4 and
+/// (omega dt)^3, about 1e-4 of the highest mode's share at 20 samples per period).
+#[allow(clippy::too_many_arguments)]
+fn modal_between(
+    what: Modal,
     blocks: &[BlockCoef],
     before: &[BlockState],
     after: &[BlockState],
@@ -140,31 +192,27 @@ fn accelerations_between(
     dt: f64,
     out: &mut [Lane],
 ) {
-    let (t, t2, t3) = (theta, theta * theta, theta * theta * theta);
-    let (h00, h10, h01, h11) = (
-        2.0 * t3 - 3.0 * t2 + 1.0,
-        (t3 - 2.0 * t2 + t) * dt,
-        -2.0 * t3 + 3.0 * t2,
-        (t3 - t2) * dt,
-    );
-    let (d00, d10, d01, d11) = (
-        (6.0 * t2 - 6.0 * t) / dt,
-        3.0 * t2 - 4.0 * t + 1.0,
-        (-6.0 * t2 + 6.0 * t) / dt,
-        3.0 * t2 - 2.0 * t,
-    );
+    let [wq, wv] = hermite_weights(theta, dt);
     for b in 0..out.len() {
         let (c, x, y) = (&blocks[b], &before[b], &after[b]);
-        let q = add(
-            add(mul([h00; LANES], x.q), mul([h10; LANES], x.v)),
-            add(mul([h01; LANES], y.q), mul([h11; LANES], y.v)),
-        );
-        let v = add(
-            add(mul([d00; LANES], x.q), mul([d10; LANES], x.v)),
-            add(mul([d01; LANES], y.q), mul([d11; LANES], y.v)),
-        );
-        out[b] = sub(sub(p[b], mul(c.cd, v)), mul(c.ck, q));
+        let q = hermite(&wq, x, y);
+        out[b] = match what {
+            Modal::Accelerations => {
+                let v = hermite(&wv, x, y);
+                sub(sub(p[b], mul(c.cd, v)), mul(c.ck, q))
+            }
+            Modal::Vectors => sub(q, mul(c.inv_k, p[b])),
+        };
     }
+}
+
+/// sum_n c_n x_n of lane blocks: per lane the blocks in order, then the lanes pairwise.
+fn lane_dot(coef: &[Lane], x: &[Lane]) -> f64 {
+    let mut sum = mul(coef[0], x[0]);
+    for b in 1..x.len() {
+        sum = add(sum, mul(coef[b], x[b]));
+    }
+    (sum[0] + sum[1]) + (sum[2] + sum[3])
 }
 
 /// A break of the exact static value of static-type row `row` as a point force passes a break
@@ -178,8 +226,8 @@ struct JumpEvent {
     slope: f64,
 }
 
-/// The running extremes of every row at the steps, in row order, and of every acceleration row
-/// between steps (at the kinks of the modal load).
+/// The running extremes of every row at the steps, and of every row between steps (see
+/// [`Between`]), in row order.
 type Extrema = (Vec<Running>, Vec<Between>);
 
 /// History buffers of the rows, `[row][step]` (static-type rows first, then acceleration rows).
@@ -311,6 +359,8 @@ pub(crate) struct Prepared {
     train_length: f64,
     f1: f64,
     f_max: f64,
+    /// Mode frequencies, Hz, ascending (the time-step rule reads them).
+    frequencies: Vec<f64>,
 }
 
 fn check_positive(name: &'static str, value: f64) -> Result<(), AnalysisError> {
@@ -377,11 +427,30 @@ fn ei_times(beam: &Beam, x: f64, side: Side, d: impl Fn(bool) -> Option<f64>) ->
     }
 }
 
-/// The time step at `speed` (m/s): the given one, or min(1 / (samples per period x f_max),
-/// l_min / (min steps per passage x v)).
-fn time_step(options: &SolverOptions, f_max: f64, shortest_span: f64, speed: f64) -> f64 {
+/// The highest mode within the band of `options` (the modes at or below max(band
+/// frequency, 1.5 f1, f3), see [`SolverOptions::band_frequency`]) among `frequencies` (Hz,
+/// ascending, at least one): (its index, its frequency Hz, the band's top Hz).
+fn band_top(frequencies: &[f64], options: &SolverOptions) -> (usize, f64, f64) {
+    let f3 = frequencies.get(2).copied().unwrap_or(0.0);
+    let top = options.band_frequency.max(1.5 * frequencies[0]).max(f3);
+    let k = frequencies.iter().rposition(|&f| f <= top).unwrap_or(0);
+    (k, frequencies[k], top)
+}
+
+/// The step the modes ask for, s: min(1 / (samples per period x f_max), 1 / (band samples
+/// per period x f_b)), f_b the highest mode within the band.
+fn step_by_modes(options: &SolverOptions, frequencies: &[f64]) -> f64 {
+    let f_max = frequencies[frequencies.len() - 1];
+    let (_, f_band, _) = band_top(frequencies, options);
+    (1.0 / (options.samples_per_period * f_max))
+        .min(1.0 / (options.band_samples_per_period * f_band))
+}
+
+/// The time step at `speed` (m/s): the given one, or the smaller of the modes' step
+/// ([`step_by_modes`]) and l_min / (min steps per passage x v).
+fn time_step(options: &SolverOptions, frequencies: &[f64], shortest_span: f64, speed: f64) -> f64 {
     options.time_step.unwrap_or_else(|| {
-        let by_modes = 1.0 / (options.samples_per_period * f_max);
+        let by_modes = step_by_modes(options, frequencies);
         let by_passage = shortest_span / speed / options.min_steps_per_passage as f64;
         by_modes.min(by_passage)
     })
@@ -411,6 +480,8 @@ pub(crate) fn prepare(
     }
     let zetas = damping.ratios(count)?;
     check_positive("samples_per_period", options.samples_per_period)?;
+    check_positive("band_samples_per_period", options.band_samples_per_period)?;
+    check_positive("band_frequency", options.band_frequency)?;
     let fv = options.free_vibration_periods;
     if !(fv.is_finite() && fv >= 0.0) {
         return Err(AnalysisError::InvalidOption {
@@ -609,6 +680,7 @@ pub(crate) fn prepare(
         train_length: train.length(),
         f1: modes.frequencies_hz[0],
         f_max,
+        frequencies: modes.frequencies_hz[..count].to_vec(),
     })
 }
 
@@ -622,7 +694,7 @@ impl Prepared {
         if !(speed.is_finite() && speed > 0.0) {
             return Err(AnalysisError::InvalidSpeed { speed });
         }
-        let dt = time_step(options, self.f_max, self.shortest_span, speed);
+        let dt = time_step(options, &self.frequencies, self.shortest_span, speed);
         let duration = (self.beam_length + self.train_length) / speed
             + options.free_vibration_periods / self.f1;
         let steps = (duration / dt).ceil();
@@ -673,20 +745,27 @@ impl Prepared {
         match options.time_step {
             Some(dt) => format!("fixed time step dt = {:.6} s (given); {record}", dt),
             None => {
-                let by_modes = 1.0 / (options.samples_per_period * self.f_max);
+                let by_modes = step_by_modes(options, &self.frequencies);
                 let v_switch =
                     self.shortest_span / (options.min_steps_per_passage as f64 * by_modes);
+                let (band_mode, f_band, top) = band_top(&self.frequencies, options);
                 format!(
-                    "time step dt = min(1 / ({} x f_max), l_min / ({} x v)) with f_max = {:.4} Hz \
-                     (mode {}) and l_min = {:.3} m the shortest span: dt = {:.6} s up to {:.1} \
-                     km/h, shorter above so that a load crossing any span takes at least {} \
-                     steps; modal loads and static corrections tabulated every {:.4} m of head \
-                     position at every speed and interpolated linearly, the kinks of the modal \
-                     loads where forces enter and leave added exactly; {record}",
+                    "time step dt = min(1 / ({} x f_max), 1 / ({} x f_b), l_min / ({} x v)) with \
+                     f_max = {:.4} Hz (mode {}), f_b = {:.4} Hz (mode {}, the highest at or below \
+                     max({} Hz, 1.5 f1, f3) = {:.4} Hz) and l_min = {:.3} m the shortest span: \
+                     dt = {:.6} s up to {:.1} km/h, shorter above so that a load crossing any \
+                     span takes at least {} steps; modal loads and static corrections tabulated \
+                     every {:.4} m of head position at every speed and interpolated linearly, the \
+                     kinks of the modal loads where forces enter and leave added exactly; {record}",
                     options.samples_per_period,
+                    options.band_samples_per_period,
                     options.min_steps_per_passage,
                     self.f_max,
                     self.omegas.len(),
+                    f_band,
+                    band_mode + 1,
+                    options.band_frequency,
+                    top,
                     self.shortest_span,
                     by_modes,
                     v_switch * 3.6,
@@ -741,7 +820,6 @@ impl Prepared {
         };
         let (running, between) =
             self.run_rows(speed, dt, steps, record.then_some(&mut rows[..]), head0);
-        let nd = self.static_rows.len();
         let extreme = |(v, i): (f64, usize)| {
             let time = i as f64 * dt;
             Extreme {
@@ -770,11 +848,10 @@ impl Prepared {
                 max: extreme(run.max),
                 min: extreme(run.min),
             };
-            // An acceleration row's extreme between steps, where it beats the samples.
-            if let Some(b) = r.checked_sub(nd).map(|a| between[a]) {
-                e.max = larger(e.max, at(b.max), |x| x.value);
-                e.min = smaller(e.min, at(b.min), |x| x.value);
-            }
+            // The row's extreme between steps, where it beats the samples.
+            let b = between[r];
+            e.max = larger(e.max, at(b.max), |x| x.value);
+            e.min = smaller(e.min, at(b.min), |x| x.value);
             let history = if record {
                 std::mem::take(&mut rows[r])
             } else {
@@ -799,8 +876,7 @@ impl Prepared {
         (extremes, histories)
     }
 
-    /// The running extremes of every row, in row order, and of every acceleration row between
-    /// steps.
+    /// The running extremes of every row at the steps and between them, in row order.
     fn run_rows(
         &self,
         speed: f64,
@@ -1009,8 +1085,9 @@ impl Prepared {
         // has every acceleration: a peak there falls between two samples and a sampled peak
         // reads it up to half a step's change low. At each such instant (the table's kinks)
         // the acceleration rows are also evaluated, from the two states around it and the
-        // exact modal load there (see [`accelerations_between`]).
-        let mut between = vec![Between::START; na];
+        // exact modal load there (see [`modal_between`]).
+        let mut between = vec![Between::START; nd + na];
+        let (between_static, between_acc) = between.split_at_mut(nd);
         let mut prev_s = head0;
         let mut before = vec![
             BlockState {
@@ -1022,6 +1099,9 @@ impl Prepared {
         ];
         let (mut pre_slope, mut pre_offset) = (vec![zero; nb], vec![zero; nb]);
         let (mut p_at, mut acc_at) = (vec![zero; nb], vec![zero; nb]);
+        // The modal vectors at the last jump event's instant (`z_at`, for head position
+        // `z_at_s`): the events of several rows at one instant share them.
+        let (mut z_at, mut z_at_s) = (vec![zero; nb], f64::NAN);
         // What the corners passed in a step add to its end state (see below).
         let (mut corner_q, mut corner_v) = (vec![zero; nb], vec![zero; nb]);
         let mut first = 0;
@@ -1043,7 +1123,8 @@ impl Prepared {
                 let past = k == table.rows;
                 let kinked = i > 0 && next_kink <= s;
                 let kinks_from = kink_cursor;
-                if kinked && na > 0 {
+                let evented = i > 0 && next_event <= s;
+                if (kinked && na > 0) || evented {
                     before.copy_from_slice(state);
                     pre_slope.copy_from_slice(ramp_slope);
                     pre_offset.copy_from_slice(ramp_offset);
@@ -1148,7 +1229,8 @@ impl Prepared {
                             p_at[b] = add(add(a0[b], mul([fa; LANES], sub(a1[b], a0[b]))), ramp);
                         }
                         let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
-                        accelerations_between(
+                        modal_between(
+                            Modal::Accelerations,
                             blocks,
                             &before,
                             state,
@@ -1158,25 +1240,71 @@ impl Prepared {
                             &mut acc_at,
                         );
                         let time = ((i - 1) as f64 + theta) * dt;
-                        for (r, e) in between.iter_mut().enumerate() {
-                            let coef = &ac[r * nb..(r + 1) * nb];
-                            let mut sum = mul(coef[0], acc_at[0]);
-                            for b in 1..nb {
-                                sum = add(sum, mul(coef[b], acc_at[b]));
-                            }
-                            let value = (sum[0] + sum[1]) + (sum[2] + sum[3]);
-                            if value > e.max.0 {
-                                e.max = (value, time);
-                            }
-                            if value < e.min.0 {
-                                e.min = (value, time);
-                            }
+                        for (r, e) in between_acc.iter_mut().enumerate() {
+                            e.take(lane_dot(&ac[r * nb..(r + 1) * nb], &acc_at), time);
                         }
                     }
                 }
-                prev_s = s;
                 if corrected {
-                    if next_event <= s {
+                    if evented {
+                        // The jump events passed in this step, in order of head position: a
+                        // force passing a break of a row's influence line, where the row's
+                        // static value jumps (a shear under the force) or kinks (a moment),
+                        // so its peak falls between two samples. Each is evaluated at its
+                        // instant, on both sides: the modal vectors there (Hermite state,
+                        // exact load, as the accelerations at the corners), the correction
+                        // interpolated there and the jumps of the events before it, then the
+                        // event's own step.
+                        while next_event <= s {
+                            let e = events[event_cursor];
+                            let at = e.at;
+                            let (ka, fa) = locate(at);
+                            let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
+                            if at != z_at_s {
+                                let (a0, a1) = load_rows(ka);
+                                for b in 0..nb {
+                                    // The ramps of the kinks up to `at`: those passed by the
+                                    // step's end less those beyond `at`.
+                                    let mut ramp =
+                                        sub(mul(ramp_slope[b], [at; LANES]), ramp_offset[b]);
+                                    for (k_at, slopes) in &kinks[kinks_from..kink_cursor] {
+                                        if *k_at > at {
+                                            ramp = sub(ramp, mul(slopes[b], [at - k_at; LANES]));
+                                        }
+                                    }
+                                    if ka == table.rows {
+                                        ramp = zero;
+                                    }
+                                    p_at[b] =
+                                        add(add(a0[b], mul([fa; LANES], sub(a1[b], a0[b]))), ramp);
+                                }
+                                modal_between(
+                                    Modal::Vectors,
+                                    blocks,
+                                    &before,
+                                    state,
+                                    &p_at,
+                                    theta,
+                                    dt,
+                                    &mut z_at,
+                                );
+                                z_at_s = at;
+                            }
+                            let r = e.row;
+                            let (c0, c1) = correction_rows(ka);
+                            let jump = jump_step[r] + (jump_slope[r] * at - jump_offset[r]);
+                            let left = lane_dot(&dc[r * nb..(r + 1) * nb], &z_at)
+                                + (c0[r] + fa * (c1[r] - c0[r]) + jump);
+                            let time = ((i - 1) as f64 + theta) * dt;
+                            between_static[r].take(left, time);
+                            between_static[r].take(left + e.step, time);
+                            jump_step[r] += e.step;
+                            jump_slope[r] += e.slope;
+                            jump_offset[r] += e.slope * at;
+                            event_cursor += 1;
+                            next_event = events.get(event_cursor).map_or(f64::INFINITY, |e| e.at);
+                        }
+                    } else if next_event <= s {
                         pass_events(
                             s,
                             &mut event_cursor,
@@ -1199,6 +1327,7 @@ impl Prepared {
                         step_correction(out, t, c0, c1, frac, (!past).then_some(jumps));
                     }
                 }
+                prev_s = s;
             }
             let values = &mut values[..n];
             for (r, run) in running[..nd].iter_mut().enumerate() {
@@ -1376,7 +1505,20 @@ mod tests {
                 a_between.iter().map(between_bits).collect::<Vec<_>>(),
                 b_between.iter().map(between_bits).collect::<Vec<_>>()
             );
-            assert!(a_between.iter().all(|r| r.max.0 > r.min.0));
+            // Not vacuous either: every acceleration row and every static-type row with jump
+            // events has values between the steps (with the correction: the moment and the
+            // shears here), and only those.
+            let nd = prep.static_rows.len();
+            for (r, e) in a_between.iter().enumerate() {
+                let evented = corrected && prep.jump_events.iter().any(|j| j.row == r);
+                assert_eq!(e.max.0 > e.min.0, r >= nd || evented, "row {r}");
+            }
+            assert_eq!(
+                (0..nd)
+                    .filter(|&r| prep.jump_events.iter().any(|j| j.row == r))
+                    .count(),
+                4
+            );
             for (x, y) in dispatched.iter().zip(&baseline) {
                 assert!(x.iter().zip(y).all(|(u, v)| u.to_bits() == v.to_bits()));
             }

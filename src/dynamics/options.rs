@@ -38,8 +38,15 @@ impl Damping {
 /// How the time step and the record length are chosen.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SolverOptions {
-    /// Samples per period of the highest included mode (default 20).
+    /// Samples per period of the highest included mode (default 12).
     pub samples_per_period: f64,
+    /// Samples per period of the highest mode within the band (default 20): the modes that
+    /// carry the dynamic response, whose smooth peaks the samples must resolve more finely
+    /// than those of the modes above, included for the convergence of accelerations.
+    pub band_samples_per_period: f64,
+    /// The band's floor, Hz: the band is every mode at or below max(this, 1.5 f1, f3)
+    /// (default 30 Hz: the range of modes of EN 1991-2:2003 6.4.6.5(3)).
+    pub band_frequency: f64,
     /// A fixed time step, s, overriding the automatic rule.
     pub time_step: Option<f64>,
     /// Periods of mode 1 recorded after the last load leaves the beam (default 5).
@@ -69,7 +76,9 @@ pub struct SolverOptions {
 impl Default for SolverOptions {
     fn default() -> Self {
         SolverOptions {
-            samples_per_period: 20.0,
+            samples_per_period: 12.0,
+            band_samples_per_period: 20.0,
+            band_frequency: 30.0,
             time_step: None,
             free_vibration_periods: 5.0,
             min_steps_per_passage: 100,

@@ -764,8 +764,20 @@ mod tests {
         assert!((p.time_step - 10.0 / v / 100.0).abs() < 1e-15);
         assert!(p.time_step < 1.0 / (20.0 * f2));
         let r = sweep(&beam, &modes, &z, &train, &[10.0], &[20.0, 400.0], &o).unwrap();
-        assert!(r.time_step_rule.contains("20 x f_max"));
+        assert!(r.time_step_rule.contains("12 x f_max"));
+        assert!(r.time_step_rule.contains("20 x f_b"));
         assert!(r.time_step_rule.contains(&format!("{:.4} Hz", f_max)));
+        // Modes above the band (max(30 Hz, 1.5 f1, f3)): 12 samples per period of the highest
+        // govern, or 20 of the highest mode within the band, whichever is shorter.
+        let many = compute_modes(&beam, &ModeSelection::Count(20)).unwrap();
+        let f = &many.frequencies_hz;
+        let top = 30.0_f64.max(1.5 * f[0]).max(f[2]);
+        let f_band = f.iter().copied().filter(|&x| x <= top).fold(0.0, f64::max);
+        assert!(f[19] > top && f_band < f[19]);
+        let p = passage(&beam, &many, &z, &train, &[10.0], 20.0, &o).unwrap();
+        let expected = (1.0 / (12.0 * f[19])).min(1.0 / (20.0 * f_band));
+        assert!((p.time_step - expected).abs() < 1e-15 * expected.max(1.0));
+        assert!(p.time_step > 1.0 / (20.0 * f[19]));
     }
 
     #[test]

@@ -434,8 +434,10 @@ impl Validator<'_> {
             self.record(
                 "analysis",
                 format!(
-                    "automatic time step: {} samples per period of the highest mode; {} periods of mode 1 of free vibration after the train",
+                    "automatic time step: {} samples per period of the highest mode and {} of the highest mode at or below max({} Hz, 1.5 f1, f3); {} periods of mode 1 of free vibration after the train",
                     format_sig(o.samples_per_period, 3),
+                    format_sig(o.band_samples_per_period, 3),
+                    format_sig(o.band_frequency, 3),
                     format_sig(o.free_vibration_periods, 3)
                 ),
                 true,
