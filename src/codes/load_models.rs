@@ -25,7 +25,7 @@
 use super::{CodeError, positive};
 use crate::dynamics::hermite::HermiteField;
 use crate::dynamics::output::{larger, smaller};
-use crate::dynamics::statics::influence_lines;
+use crate::dynamics::statics::{golden_max, influence_lines};
 use crate::dynamics::{AnalysisError, Beam, Quantity};
 use serde::{Deserialize, Serialize};
 
@@ -404,36 +404,12 @@ fn best_placement(line: &HermiteField, sign: f64, len: f64, model: StaticModel) 
     for &i in candidates.iter().take(REFINED) {
         let a = samples[i.saturating_sub(1)].0;
         let b = samples[(i + 1).min(n - 1)].0;
-        let p = golden_max(&f, a, b);
+        let p = golden_max(&f, a, b, 70);
         if p.1 > best.1 {
             best = p;
         }
     }
     best
-}
-
-/// Golden-section search of the maximum of `f` on [a, b]; (position, value).
-fn golden_max(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
-    let g = 0.5 * (5.0_f64.sqrt() - 1.0);
-    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..70 {
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = f(d);
-        }
-    }
-    let s = 0.5 * (a + b);
-    (s, f(s))
 }
 
 #[cfg(test)]

@@ -316,8 +316,8 @@ fn kink_statics(
             imin = (v, s);
         }
     }
-    let (smax, vmax) = golden_max(&f, (imax.1 - h).max(lo), (imax.1 + h).min(hi));
-    let (smin, vmin) = golden_max(&|s| -f(s), (imin.1 - h).max(lo), (imin.1 + h).min(hi));
+    let (smax, vmax) = golden_max(&f, (imax.1 - h).max(lo), (imax.1 + h).min(hi), 60);
+    let (smin, vmin) = golden_max(&|s| -f(s), (imin.1 - h).max(lo), (imin.1 + h).min(hi), 60);
     let max = if vmax > imax.0 {
         StaticExtreme {
             value: vmax,

@@ -382,13 +382,18 @@ const REFINED_CANDIDATES: usize = 4;
 /// Refuse a crawl needing more load evaluations per point (head positions x loads) than this.
 pub const MAX_CRAWL_EVALUATIONS: usize = 500_000_000;
 
-/// Golden-section search of the maximum of `f` on [a, b] (60 iterations: the bracket shrinks
-/// by 0.618^60 ~ 3e-13); returns (position, value).
-pub(crate) fn golden_max(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+/// Golden-section search of the maximum of `f` on [a, b] in `iterations` steps (the bracket
+/// shrinks by 0.618 each: 60 leave 3e-13 of it, 70 2e-15); returns (position, value).
+pub(crate) fn golden_max(
+    f: &dyn Fn(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    iterations: usize,
+) -> (f64, f64) {
     let g = 0.5 * (5.0_f64.sqrt() - 1.0);
     let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
     let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..60 {
+    for _ in 0..iterations {
         if fc > fd {
             b = d;
             d = c;
@@ -559,7 +564,7 @@ pub(crate) fn crawl_extremes(line: &HermiteField, train: &LoadTrain, len: f64) -
     for i in refine {
         let a = samples[i.saturating_sub(1)].0;
         let b = samples[(i + 1).min(n - 1)].0;
-        let (s, _) = golden_max(&f, a, b);
+        let (s, _) = golden_max(&f, a, b, 60);
         let ws = w(s);
         if ws > hi.1 {
             hi = (s, ws);
@@ -609,6 +614,26 @@ pub fn static_envelope(
 mod tests {
     use super::*;
     use crate::dynamics::Span;
+
+    /// The golden-section search finds the maximum of a unimodal function inside its bracket
+    /// (a parabola's vertex at 0.3 on [0, 1], sin's at pi / 2 on [0, 3]): the value to
+    /// rounding, the position to where the values near a maximum stop differing in f64
+    /// (about sqrt(2^-52) = 1.5e-8 of the curvature scale), and with few iterations no closer
+    /// than the bracket they leave (0.618^n of it).
+    #[test]
+    fn golden_section_finds_the_maximum_to_its_bracket() {
+        let parabola = |x: f64| 2.0 - (x - 0.3) * (x - 0.3);
+        let (x, v) = golden_max(&parabola, 0.0, 1.0, 60);
+        assert!((x - 0.3).abs() < 3e-8, "{x}");
+        assert!((v - 2.0).abs() <= 4.0 * f64::EPSILON);
+        let (x, v) = golden_max(&f64::sin, 0.0, 3.0, 70);
+        assert!((x - std::f64::consts::FRAC_PI_2).abs() < 3e-8, "{x}");
+        assert!((v - 1.0).abs() <= f64::EPSILON);
+        // Ten iterations leave a bracket of 0.618^10 = 0.0081 of [0, 1]: the position is
+        // within it, and not yet at the vertex.
+        let (x, _) = golden_max(&parabola, 0.0, 1.0, 10);
+        assert!((x - 0.3).abs() < 0.0082 && (x - 0.3).abs() > 1e-6, "{x}");
+    }
 
     #[test]
     fn point_load_at_midspan_of_simple_span() {
