@@ -179,8 +179,9 @@ enum Modal {
 /// The modal accelerations or vectors (`what`) at fraction `theta` of a step of `dt` s into
 /// `out`, from the block states at the step's start (`before`) and end (`after`) and the
 /// exact modal load `p` at that instant: the modal displacement and velocity by the cubic
-/// Hermite interpolation of the two ends (their error is of order (omega dt)^4 and
-/// (omega dt)^3, about 1e-4 of the highest mode's share at 20 samples per period).
+/// Hermite interpolation of the two ends (the displacement's error is at most (omega dt)^4
+/// / 384 of the mode's amplitude: 3e-5 at 20 samples per period, 2e-4 at 12; the velocity's is
+/// of order (omega dt)^3).
 #[allow(clippy::too_many_arguments)]
 fn modal_between(
     what: Modal,
