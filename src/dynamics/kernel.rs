@@ -179,9 +179,9 @@ enum Modal {
 /// The modal accelerations or vectors (`what`) at fraction `theta` of a step of `dt` s into
 /// `out`, from the block states at the step's start (`before`) and end (`after`) and the
 /// exact modal load `p` at that instant: the modal displacement and velocity by the cubic
-/// Hermite interpolation of the two ends (the displacement's error is at most (omega dt)^4
-/// / 384 of the mode's amplitude: 3e-5 at 20 samples per period, 2e-4 at 12; the velocity's is
-/// of order (omega dt)^3).
+/// Hermite interpolation of the two ends (the displacement's error is about (omega dt)^4 / 384
+/// of the mode's amplitude, the bound for a mode in free vibration: 3e-5 at 20 samples per
+/// period, 2e-4 at 12; the velocity's is of order (omega dt)^3).
 #[allow(clippy::too_many_arguments)]
 fn modal_between(
     what: Modal,
@@ -1292,10 +1292,19 @@ impl Prepared {
                                 z_at_s = at;
                             }
                             let r = e.row;
-                            let (c0, c1) = correction_rows(ka);
+                            // An event lies on the table (at most at its end, where the last
+                            // force leaves), but `locate` counts the end's row as past it when
+                            // the end falls on a row: the correction is read there, since the
+                            // jumps passed are added to it.
+                            let (kc, fc) = if ka == table.rows {
+                                (table.rows - 2, 1.0)
+                            } else {
+                                (ka, fa)
+                            };
+                            let (c0, c1) = correction_rows(kc);
                             let jump = jump_step[r] + (jump_slope[r] * at - jump_offset[r]);
                             let left = lane_dot(&dc[r * nb..(r + 1) * nb], &z_at)
-                                + (c0[r] + fa * (c1[r] - c0[r]) + jump);
+                                + (c0[r] + fc * (c1[r] - c0[r]) + jump);
                             let time = ((i - 1) as f64 + theta) * dt;
                             between_static[r].take(left, time);
                             between_static[r].take(left + e.step, time);
@@ -1525,6 +1534,59 @@ mod tests {
             }
             // Not a vacuous comparison: the rows moved.
             assert!(a.iter().all(|r| r.max.0 > r.min.0));
+        }
+    }
+
+    /// A jump event where the last force leaves the beam, with the end of the table on a row
+    /// (25 m span, forces 7 m apart, rows every 0.5 m: the end at head position 32 m is row
+    /// 64): the right reaction's value just before the force leaves is the force itself, read
+    /// with the correction of that row. Reading the row as past the table (no correction, but
+    /// the first force's jump of -F kept) gave a minimum near -F at a crawl, where the true
+    /// reaction never drops below zero by more than its small dynamic part.
+    #[test]
+    fn an_event_at_the_end_of_the_table_reads_its_last_row() {
+        use crate::dynamics::{ModeSelection, PointForce, Span, compute_modes};
+        let beam = Beam {
+            spans: vec![Span {
+                length: 25.0,
+                ei: 1.2e11,
+                mass: 18e3,
+            }],
+        };
+        let force = 100e3;
+        let train = LoadTrain {
+            name: "two forces".into(),
+            forces: vec![
+                PointForce { offset: 0.0, force },
+                PointForce { offset: 7.0, force },
+            ],
+            patches: vec![],
+        };
+        let modes = compute_modes(&beam, &ModeSelection::Count(3)).unwrap();
+        let options = SolverOptions {
+            load_table_spacing: Some(0.5),
+            ..SolverOptions::default()
+        };
+        let outputs = [Output::reaction(25.0), Output::reaction(0.0)];
+        let prep = prepare(
+            &beam,
+            &modes,
+            &Damping::Uniform(0.02),
+            &train,
+            &outputs,
+            &options,
+        )
+        .unwrap();
+        // The end (32 m) is the last data row, which `locate` counts as past.
+        assert_eq!(prep.table.rows, 65);
+        assert!(prep.jump_events.iter().any(|e| e.at == 32.0));
+        let speed = 2.0;
+        let (dt, steps) = prep.steps(speed, &options).unwrap();
+        let (extremes, _) = prep.run(speed, dt, steps, false);
+        for e in &extremes {
+            // Both forces on the span with one at a support: F (1 + 18 / 25) at most.
+            assert!(e.min.value > -0.01 * force, "{e:?}");
+            assert!((e.max.value / (force * (1.0 + 18.0 / 25.0)) - 1.0).abs() < 0.01);
         }
     }
 

@@ -8,8 +8,8 @@
 //! low (1.2 % at 20 samples per period, 3.4 % at 12); a peak at a corner is evaluated at the
 //! corner. The rule (dt at most 1 / (12 f_max), f_max the highest included mode, and at most
 //! 1 / (20 f_b), f_b the highest mode at or below max(30 Hz, 1.5 f1, f3)) is measured here
-//! against dt / 4 (both counts four times the rule's) on the benchmark bridge: two continuous 25 m spans, f1 = 6.77 Hz, m = 18 t/m, 2 %
-//! damping; 10 cars of 24.768 m and 690 kN with 8 forces each; peak |acceleration| and
+//! against dt / 4 at every speed (its three counts four times the rule's, see [`finer`]) on
+//! the benchmark bridge: two continuous 25 m spans, f1 = 6.77 Hz, m = 18 t/m, 2 % damping; 10 cars of 24.768 m and 690 kN with 8 forces each; peak |acceleration| and
 //! |deflection| at both mid-spans.
 //!
 //! Modes to 30 Hz (3 modes, 27.08 Hz the highest) over 20 to 600 km/h every 1 km/h: every
@@ -24,7 +24,8 @@
 //! Moments and shears have corners of their own: as a force passes a section its static
 //! shear jumps and its static moment kinks, and a sampled peak there reads up to one step's
 //! travel of the influence line low (6.7 % for a shear, 0.7 % for a moment, at 545 and 540
-//! km/h, before the engine evaluated each row at those instants too, both sides of a jump).
+//! km/h against a step 3.6 times finer there, before the engine evaluated each row at those
+//! instants too, both sides of a jump).
 //! Modes to 30 Hz over 20 to 600 km/h every 2 km/h, moment and shear every 2.5 m along both
 //! spans (supports included): every speed's signed maximum and minimum at every section within
 //! 0.5 % of the finer step's (measured 0.27 %), sections whose value is under 5 % of the
@@ -38,12 +39,15 @@ use guideway::dynamics::*;
 const L: f64 = 25.0;
 const M: f64 = 18e3;
 
-/// The time-step rule's options with both of its sample counts `fineness` times the default.
+/// The time-step rule's options with its three counts (samples per period of the highest mode
+/// and of the band's, steps per passage) `fineness` times the default: a step `fineness` times
+/// finer at every speed, whichever part of the rule governs there.
 fn finer(fineness: f64) -> SolverOptions {
     let rule = SolverOptions::default();
     SolverOptions {
         samples_per_period: fineness * rule.samples_per_period,
         band_samples_per_period: fineness * rule.band_samples_per_period,
+        min_steps_per_passage: (fineness * rule.min_steps_per_passage as f64).round() as usize,
         ..rule
     }
 }
@@ -104,8 +108,8 @@ fn three_modes_every_speeds_peak_acceleration_holds() {
         largest * 100.0,
         deflection * 100.0
     );
-    // Within 0.5 %, and the figures docs/method.md states (0.18 %, 0.03 %, under 0.06 %,
-    // measured 0.175 %, 0.033 %, 0.055 %) to their printed precision.
+    // Within 0.5 %, and the figures docs/method.md states (0.18 %, 0.04 %, under 0.06 %,
+    // measured 0.175 %, 0.036 %, 0.055 %) to their printed precision.
     assert!(worst <= 0.002, "peak acceleration {worst} at {at} km/h");
     assert!(largest <= 0.0005, "sweep's largest acceleration {largest}");
     assert!(deflection < 0.0006, "deflection {deflection}");
