@@ -56,20 +56,34 @@ struct BlockState {
     p0: Lane,
 }
 
-/// Running signed extremes of one row: (largest value, its first step), (smallest, its step).
+/// Signed extremes of one row, each with where it was found (`At`): (largest value, its
+/// place), (smallest value, its place). Before any value the maximum is -inf and the minimum
+/// +inf, so the first value beats both.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Running {
-    max: (f64, usize),
-    min: (f64, usize),
+struct Track<At> {
+    max: (f64, At),
+    min: (f64, At),
+}
+
+/// A row's extremes at the steps, each with its first step.
+type Running = Track<usize>;
+
+/// A row's extremes between steps, each with its time s: of an acceleration row at the
+/// instants a point force enters or leaves the beam, of a static-type row at the instants a
+/// force passes a break of its influence line (both sides of a jump).
+type Between = Track<f64>;
+
+impl<At: Copy> Track<At> {
+    /// Before any value, with `at` as the place of both.
+    fn start(at: At) -> Self {
+        Track {
+            max: (f64::NEG_INFINITY, at),
+            min: (f64::INFINITY, at),
+        }
+    }
 }
 
 impl Running {
-    /// Before any step: every value exceeds the maximum and undercuts the minimum.
-    const START: Running = Running {
-        max: (f64::NEG_INFINITY, 0),
-        min: (f64::INFINITY, 0),
-    };
-
     /// Takes the values of steps `first`, `first + 1`, ...: a value replaces the extreme it
     /// strictly exceeds, so a tie keeps the first step (and the value of that step, whatever
     /// the sign of a zero). The chunk's largest and smallest values are found in four lanes
@@ -110,23 +124,7 @@ impl Running {
     }
 }
 
-/// Signed extremes of a row found between steps: of an acceleration row at the instants a
-/// point force enters or leaves the beam, of a static-type row at the instants a force passes
-/// a break of its influence line (both sides of a jump): (largest value, its time s),
-/// (smallest value, its time s).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Between {
-    max: (f64, f64),
-    min: (f64, f64),
-}
-
 impl Between {
-    /// Before any instant: every value exceeds the maximum and undercuts the minimum.
-    const START: Between = Between {
-        max: (f64::NEG_INFINITY, 0.0),
-        min: (f64::INFINITY, 0.0),
-    };
-
     /// Takes `value` at `time` s where it beats an extreme (the first on a tie).
     fn take(&mut self, value: f64, time: f64) {
         if value > self.max.0 {
@@ -204,6 +202,37 @@ fn modal_between(
             }
             Modal::Vectors => sub(q, mul(c.inv_k, p[b])),
         };
+    }
+}
+
+/// The ramps of the kinks passed by a step's end, per lane block (slopes, offsets: ramp =
+/// slope s - offset), and the kinks of that step.
+type StepRamps<'a> = (&'a [Lane], &'a [Lane], &'a [(f64, Vec<Lane>)]);
+
+/// The exact modal load at head position `at` inside a step, into `out`: the table's rows
+/// around it (`rows`, weight `frac`), plus the ramps of the kinks up to `at`, which are those
+/// passed by the step's end less the step's own kinks beyond `at` (`ramps`); past the table
+/// (`past`) the ramps are zero with the rows.
+fn load_between(
+    rows: (&[Lane], &[Lane]),
+    frac: f64,
+    past: bool,
+    at: f64,
+    ramps: StepRamps<'_>,
+    out: &mut [Lane],
+) {
+    let ((r0, r1), (slope, offset, kinks)) = (rows, ramps);
+    for b in 0..out.len() {
+        let mut ramp = sub(mul(slope[b], [at; LANES]), offset[b]);
+        for (k_at, slopes) in kinks {
+            if *k_at > at {
+                ramp = sub(ramp, mul(slopes[b], [at - k_at; LANES]));
+            }
+        }
+        if past {
+            ramp = [0.0; LANES];
+        }
+        out[b] = add(add(r0[b], mul([frac; LANES], sub(r1[b], r0[b]))), ramp);
     }
 }
 
@@ -358,9 +387,8 @@ pub(crate) struct Prepared {
     /// Shortest span, m: the passage rule resolves a load crossing it.
     shortest_span: f64,
     train_length: f64,
-    f1: f64,
-    f_max: f64,
-    /// Mode frequencies, Hz, ascending (the time-step rule reads them).
+    /// Mode frequencies, Hz, ascending: f1 first, f_max last (the time-step rule and the
+    /// record length read them).
     frequencies: Vec<f64>,
 }
 
@@ -552,7 +580,6 @@ pub(crate) fn prepare(
         .filter(|&k| !outputs[k].quantity.is_static_type())
         .collect();
     let omegas: Vec<f64> = (0..count).map(|n| modes.omega(n)).collect();
-    let f_max = modes.frequencies_hz[count - 1];
     let shortest_span = beam
         .spans
         .iter()
@@ -679,8 +706,6 @@ pub(crate) fn prepare(
         beam_length: len,
         shortest_span,
         train_length: train.length(),
-        f1: modes.frequencies_hz[0],
-        f_max,
         frequencies: modes.frequencies_hz[..count].to_vec(),
     })
 }
@@ -697,7 +722,7 @@ impl Prepared {
         }
         let dt = time_step(options, &self.frequencies, self.shortest_span, speed);
         let duration = (self.beam_length + self.train_length) / speed
-            + options.free_vibration_periods / self.f1;
+            + options.free_vibration_periods / self.frequencies[0];
         let steps = (duration / dt).ceil();
         if steps.is_nan() || steps > options.max_steps as f64 {
             return Err(AnalysisError::TooManySteps {
@@ -740,8 +765,8 @@ impl Prepared {
             self.beam_length,
             self.train_length,
             options.free_vibration_periods,
-            self.f1,
-            options.free_vibration_periods / self.f1
+            self.frequencies[0],
+            options.free_vibration_periods / self.frequencies[0]
         );
         match options.time_step {
             Some(dt) => format!("fixed time step dt = {:.6} s (given); {record}", dt),
@@ -761,7 +786,7 @@ impl Prepared {
                     options.samples_per_period,
                     options.band_samples_per_period,
                     options.min_steps_per_passage,
-                    self.f_max,
+                    self.frequencies[self.frequencies.len() - 1],
                     self.omegas.len(),
                     f_band,
                     band_mode + 1,
@@ -1075,7 +1100,7 @@ impl Prepared {
             }
         };
         let (dc, ac) = (&self.static_coef[..], &self.acceleration_coef[..]);
-        let mut running = vec![Running::START; nd + na];
+        let mut running = vec![Running::start(0); nd + na];
         let mut chunk = Chunk {
             z: vec![[0.0; CHUNK]; nb * LANES],
             acc: vec![[0.0; CHUNK]; nb * LANES],
@@ -1087,7 +1112,7 @@ impl Prepared {
         // reads it up to half a step's change low. At each such instant (the table's kinks)
         // the acceleration rows are also evaluated, from the two states around it and the
         // exact modal load there (see [`modal_between`]).
-        let mut between = vec![Between::START; nd + na];
+        let mut between = vec![Between::start(0.0); nd + na];
         let (between_static, between_acc) = between.split_at_mut(nd);
         let mut prev_s = head0;
         let mut before = vec![
@@ -1098,7 +1123,6 @@ impl Prepared {
             };
             nb
         ];
-        let (mut pre_slope, mut pre_offset) = (vec![zero; nb], vec![zero; nb]);
         let (mut p_at, mut acc_at) = (vec![zero; nb], vec![zero; nb]);
         // The modal vectors at the last jump event's instant (`z_at`, for head position
         // `z_at_s`): the events of several rows at one instant share them.
@@ -1127,8 +1151,6 @@ impl Prepared {
                 let evented = i > 0 && next_event <= s;
                 if (kinked && na > 0) || evented {
                     before.copy_from_slice(state);
-                    pre_slope.copy_from_slice(ramp_slope);
-                    pre_offset.copy_from_slice(ramp_offset);
                 }
                 if next_kink <= s {
                     pass_kinks(s, &mut kink_cursor, &mut next_kink, ramp_slope, ramp_offset);
@@ -1212,23 +1234,12 @@ impl Prepared {
                 }
                 if kinked && na > 0 {
                     // The kinks passed in this step, each at fraction theta of it: the modal
-                    // load there with the ramps of the kinks up to it, then every
-                    // acceleration row's value.
-                    for (at, slopes) in &kinks[kinks_from..kink_cursor] {
-                        for b in 0..nb {
-                            pre_slope[b] = add(pre_slope[b], slopes[b]);
-                            pre_offset[b] = add(pre_offset[b], mul(slopes[b], [*at; LANES]));
-                        }
+                    // load there, then every acceleration row's value.
+                    let passed = &kinks[kinks_from..kink_cursor];
+                    for (at, _) in passed {
                         let (ka, fa) = locate(*at);
-                        let (a0, a1) = load_rows(ka);
-                        for b in 0..nb {
-                            let ramp = if ka == table.rows {
-                                zero
-                            } else {
-                                sub(mul(pre_slope[b], [*at; LANES]), pre_offset[b])
-                            };
-                            p_at[b] = add(add(a0[b], mul([fa; LANES], sub(a1[b], a0[b]))), ramp);
-                        }
+                        let ramps = (&ramp_slope[..], &ramp_offset[..], passed);
+                        load_between(load_rows(ka), fa, ka == table.rows, *at, ramps, &mut p_at);
                         let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
                         modal_between(
                             Modal::Accelerations,
@@ -1262,23 +1273,10 @@ impl Prepared {
                             let (ka, fa) = locate(at);
                             let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
                             if at != z_at_s {
-                                let (a0, a1) = load_rows(ka);
-                                for b in 0..nb {
-                                    // The ramps of the kinks up to `at`: those passed by the
-                                    // step's end less those beyond `at`.
-                                    let mut ramp =
-                                        sub(mul(ramp_slope[b], [at; LANES]), ramp_offset[b]);
-                                    for (k_at, slopes) in &kinks[kinks_from..kink_cursor] {
-                                        if *k_at > at {
-                                            ramp = sub(ramp, mul(slopes[b], [at - k_at; LANES]));
-                                        }
-                                    }
-                                    if ka == table.rows {
-                                        ramp = zero;
-                                    }
-                                    p_at[b] =
-                                        add(add(a0[b], mul([fa; LANES], sub(a1[b], a0[b]))), ramp);
-                                }
+                                let passed = &kinks[kinks_from..kink_cursor];
+                                let ramps = (&ramp_slope[..], &ramp_offset[..], passed);
+                                let rows = load_rows(ka);
+                                load_between(rows, fa, ka == table.rows, at, ramps, &mut p_at);
                                 modal_between(
                                     Modal::Vectors,
                                     blocks,
@@ -1601,11 +1599,11 @@ mod tests {
                 if v == 0.0 && i % 2 == 1 { -0.0 } else { v }
             };
             let series: Vec<f64> = (0..steps).map(at).collect();
-            let mut run = Running::START;
+            let mut run = Running::start(0);
             for (c, values) in series.chunks(CHUNK).enumerate() {
                 run.update(c * CHUNK, values);
             }
-            let mut plain = Running::START;
+            let mut plain = Running::start(0);
             for (i, &v) in series.iter().enumerate() {
                 if v > plain.max.0 {
                     plain.max = (v, i);
