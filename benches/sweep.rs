@@ -64,11 +64,9 @@ fn sweep_modes_to_30_hz(bencher: divan::Bencher) {
     bencher.bench(|| run(divan::black_box(&c)));
 }
 
-/// The deck envelope with modes up to 30 Hz: deflection, acceleration, bending moment and
-/// shear at 21 points per span (every span / 20, supports included, the inner support once).
-#[divan::bench(sample_count = 10)]
-fn sweep_deck_envelope_modes_to_30_hz(bencher: divan::Bencher) {
-    let c = case(ModeSelection::default());
+/// Deflection, acceleration, bending moment and shear at 21 points per span (every span / 20,
+/// supports included, the inner support once).
+fn deck_outputs(c: &Case) -> Vec<Output> {
     let supports = c.beam.supports();
     let mut xs: Vec<f64> = supports
         .windows(2)
@@ -76,8 +74,7 @@ fn sweep_deck_envelope_modes_to_30_hz(bencher: divan::Bencher) {
         .collect();
     xs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     assert_eq!(xs.len(), 41);
-    let outputs: Vec<Output> = xs
-        .iter()
+    xs.iter()
         .flat_map(|&x| {
             [
                 Output::deflection(x),
@@ -86,7 +83,15 @@ fn sweep_deck_envelope_modes_to_30_hz(bencher: divan::Bencher) {
                 Output::shear(x),
             ]
         })
-        .collect();
+        .collect()
+}
+
+/// The deck envelope with modes up to 30 Hz: deflection, acceleration, bending moment and
+/// shear at 21 points per span (every span / 20, supports included, the inner support once).
+#[divan::bench(sample_count = 10)]
+fn sweep_deck_envelope_modes_to_30_hz(bencher: divan::Bencher) {
+    let c = case(ModeSelection::default());
+    let outputs = deck_outputs(&c);
     bencher.bench(|| {
         sweep_outputs(
             &c.beam,
@@ -96,6 +101,34 @@ fn sweep_deck_envelope_modes_to_30_hz(bencher: divan::Bencher) {
             divan::black_box(&outputs),
             &c.speeds,
             &SolverOptions::default(),
+        )
+        .expect("sweep")
+    });
+}
+
+/// The same deck outputs through `sweep_envelope` as the deck envelope runs them (the
+/// envelope over speeds and every speed's extremes over the deck), with the bounds that skip
+/// what cannot change the result, and without (every output at every speed): the same
+/// numbers, `tests/validation/deck_bounds_exact.rs`.
+#[divan::bench(args = [true, false], sample_count = 10)]
+fn sweep_envelope_deck_modes_to_30_hz(bencher: divan::Bencher, bounds: bool) {
+    let c = case(ModeSelection::default());
+    let outputs = deck_outputs(&c);
+    let envelope = EnvelopeOptions {
+        bounds,
+        ..EnvelopeOptions::all_per_speed()
+    };
+    bencher.bench(|| {
+        sweep_envelope(
+            &c.beam,
+            &c.modes,
+            &Damping::Uniform(0.02),
+            &c.train,
+            divan::black_box(&outputs),
+            &c.speeds,
+            &SolverOptions::default(),
+            &envelope,
+            &|| {},
         )
         .expect("sweep")
     });

@@ -69,6 +69,14 @@ pub struct AnalysisNeeds {
     /// Envelope the deck ([`Analysis::deck`]) over the final speeds (the refined ones
     /// included).
     pub deck: bool,
+    /// The quantities whose extremes over the deck the envelope keeps per speed
+    /// ([`DeckEnvelope::per_speed`]: a check over a speed range, the per-speed `sweep`
+    /// columns); `None`: every quantity. The fewer, the fewer outputs its bounds must evaluate.
+    pub deck_per_speed: Option<Vec<dynamics::Quantity>>,
+    /// When the per-speed extremes are read only as peaks over ranges of speeds from the first
+    /// up to these tops (m/s; see [`dynamics::EnvelopeOptions::per_speed_tops`]), the tops:
+    /// the envelope then keeps only the entries that could give such a peak.
+    pub deck_per_speed_tops: Option<Vec<f64>>,
 }
 
 /// Speeds from the start of the sweep up to `top` and the quantity read over them: the range
@@ -463,7 +471,17 @@ pub fn analyze_with_progress(
         if a.speeds.len() > speeds.len() {
             progress.start(runs + a.speeds.len() * design.trains.len());
         }
-        a.deck = Some(deck::deck_envelope(design, &a.modes, &a.speeds, progress)?);
+        let envelope = match &needs.deck_per_speed {
+            Some(q) => dynamics::EnvelopeOptions {
+                per_speed: q.clone(),
+                per_speed_tops: needs.deck_per_speed_tops.clone(),
+                bounds: true,
+            },
+            None => dynamics::EnvelopeOptions::all_per_speed(),
+        };
+        a.deck = Some(deck::deck_envelope(
+            design, &a.modes, &a.speeds, &envelope, progress,
+        )?);
     }
     Ok(a)
 }

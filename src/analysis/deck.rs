@@ -242,11 +242,14 @@ fn deck_outputs(positions: &[f64], supports: &[f64]) -> Vec<Output> {
 }
 
 /// The envelope along the deck of `design` over `speeds` (m/s) for every train of the design,
-/// with the given modes. Calls `progress.tick()` once per speed and train.
+/// with the given modes, keeping per speed the quantities of `envelope.per_speed` (and, with
+/// `envelope.bounds`, evaluating only what could change the result: the same envelope; see
+/// [`dynamics::sweep_envelope`]). Calls `progress.tick()` once per speed and train.
 pub fn deck_envelope(
     design: &Design,
     modes: &Modes,
     speeds: &[f64],
+    envelope: &dynamics::EnvelopeOptions,
     progress: &dyn Progress,
 ) -> Result<DeckEnvelope, AnalysisError> {
     let beam = &design.bridge.beam;
@@ -254,62 +257,57 @@ pub fn deck_envelope(
     let positions = deck_positions(beam);
     let supports = beam.supports();
     let outputs = deck_outputs(&positions, &supports);
-    let mut points: Vec<Option<DeckPoint>> = vec![None; outputs.len()];
-    let mut per_speed: Vec<DeckSpeed> = speeds
+    let trains: Vec<&dynamics::LoadTrain> = design.trains.iter().map(|t| &t.load).collect();
+    let env = dynamics::sweep_envelope_trains(
+        beam,
+        modes,
+        &damping,
+        &trains,
+        &outputs,
+        speeds,
+        &design.solver,
+        envelope,
+        &|| progress.tick(),
+    )?;
+    let per_speed: Vec<DeckSpeed> = speeds
         .iter()
-        .map(|&speed| DeckSpeed {
+        .zip(&env.per_speed)
+        .map(|(&speed, by_train)| DeckSpeed {
             speed,
-            trains: Vec::with_capacity(design.trains.len()),
+            trains: by_train.iter().map(|p| p.quantities.clone()).collect(),
         })
         .collect();
-    for (t, train) in design.trains.iter().enumerate() {
-        let env = dynamics::sweep_envelope(
-            beam,
-            modes,
-            &damping,
-            &train.load,
-            &outputs,
-            speeds,
-            &design.solver,
-            &|| progress.tick(),
-        )?;
-        for (d, s) in per_speed.iter_mut().zip(&env.per_speed) {
-            d.trains.push(s.quantities.clone());
-        }
-        for (k, p) in points.iter_mut().enumerate() {
-            let e = env.extremes[k];
-            let at = |x: &dynamics::SweepExtreme| OutputExtreme {
-                value: x.value,
-                speed: x.speed,
-                time: x.time,
-                head: x.head,
-                train: t,
+    let points: Vec<DeckPoint> = outputs
+        .iter()
+        .enumerate()
+        .map(|(k, o)| {
+            let at = |x: &dynamics::TrainExtreme| OutputExtreme {
+                value: x.extreme.value,
+                speed: x.extreme.speed,
+                time: x.extreme.time,
+                head: x.extreme.head,
+                train: x.train,
             };
-            let crawl = env.statics[k].map(|s| crawl_of(&s, t));
-            let here = DeckPoint {
-                x: outputs[k].x,
-                max: at(&e.max),
-                min: at(&e.min),
+            // The crawl over trains: the larger maximum, the smaller minimum, the earlier
+            // train on a tie.
+            let crawl = env
+                .statics
+                .iter()
+                .enumerate()
+                .filter_map(|(t, s)| s[k].map(|s| crawl_of(&s, t)))
+                .reduce(|a, c| CrawlEnvelope {
+                    max: larger(a.max, c.max, |e| e.value),
+                    min: smaller(a.min, c.min, |e| e.value),
+                });
+            let [max, min] = &env.extremes[k];
+            DeckPoint {
+                x: o.x,
+                max: at(max),
+                min: at(min),
                 crawl,
-            };
-            *p = Some(match *p {
-                None => here,
-                Some(b) => DeckPoint {
-                    x: b.x,
-                    max: larger(b.max, here.max, |e| e.value),
-                    min: smaller(b.min, here.min, |e| e.value),
-                    crawl: match (b.crawl, here.crawl) {
-                        (Some(a), Some(c)) => Some(CrawlEnvelope {
-                            max: larger(a.max, c.max, |e| e.value),
-                            min: smaller(a.min, c.min, |e| e.value),
-                        }),
-                        (a, c) => a.or(c),
-                    },
-                },
-            });
-        }
-    }
-    let points: Vec<DeckPoint> = points.into_iter().flatten().collect();
+            }
+        })
+        .collect();
     let n = positions.len();
     let mut series: Vec<DeckSeries> = DECK_QUANTITIES
         .iter()

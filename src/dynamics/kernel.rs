@@ -18,6 +18,7 @@
 //! end are added exactly at each step, not interpolated from the correction table.
 
 use super::beam::Beam;
+use super::bounds::{Bound, StaticRange};
 use super::error::AnalysisError;
 use super::hermite::Break;
 use super::integrate::{StepCoefficients, ramp_response};
@@ -263,6 +264,54 @@ type Extrema = (Vec<Running>, Vec<Between>);
 /// History buffers of the rows, `[row][step]` (static-type rows first, then acceleration rows).
 type Record<'a> = Option<&'a mut [Vec<f64>]>;
 
+/// One passage's run: (speed m/s, time step s, steps, head position at t = 0 m).
+type Run = (f64, f64, usize, f64);
+
+/// The rows one run of the step loop evaluates: indices into the static-type group and into
+/// the acceleration group, each ascending. A row left out keeps the extremes of
+/// [`Track::start`]; every row evaluated gets the same values, to the bit, as in a run of all
+/// rows (each row's sums, correction and jumps are its own; the modal pass is the same).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rows<'a> {
+    pub statics: &'a [usize],
+    pub accelerations: &'a [usize],
+}
+
+/// The largest magnitude over one passage of each mode's modal vector q_n - P_n / omega_n²
+/// (what the static-type rows multiply; q_n without the static correction) and of its modal
+/// acceleration, over every instant at which any row of the passage is evaluated: the steps,
+/// the corners where a force enters or leaves the beam, and the jump events of every
+/// static-type row. So |sum_n c_n x_n(t)| <= sum_n |c_n| peak_n at each of them (see
+/// [`super::bounds`]). Per mode, padded to whole lane blocks; `finite` is false when any value
+/// was NaN or infinite (no bound is then taken from them).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ModalPeaks {
+    pub vectors: Vec<f64>,
+    pub accelerations: Vec<f64>,
+    pub finite: bool,
+}
+
+impl ModalPeaks {
+    fn new(modes: usize) -> Self {
+        ModalPeaks {
+            vectors: vec![0.0; modes],
+            accelerations: vec![0.0; modes],
+            finite: true,
+        }
+    }
+
+    /// Takes the magnitudes of a lane block's values for modes `b * LANES ..`.
+    #[inline(always)]
+    fn take(peaks: &mut [f64], finite: &mut bool, b: usize, x: &Lane) {
+        for j in 0..LANES {
+            let a = x[j].abs();
+            *finite &= a.is_finite();
+            let p = &mut peaks[b * LANES + j];
+            *p = if a > *p { a } else { *p };
+        }
+    }
+}
+
 /// Steps evaluated together: the modal pass advances the modes over this many steps, then
 /// each row is evaluated over them in one pass (its coefficients held, the steps in the inner
 /// loop). Longer chunks share more of each pass's set-up, but the static correction of every
@@ -354,6 +403,33 @@ fn step_correction(
         }
         None => {
             for r in 0..n {
+                out[r][t] = c0[r] + frac * (c1[r] - c0[r]) + 0.0;
+            }
+        }
+    }
+}
+
+/// [`step_correction`] for the static-type rows `rows` alone (the same value of each, to the
+/// bit); the others' entries are left as they are.
+#[inline(always)]
+fn step_correction_of(
+    rows: &[usize],
+    out: &mut [[f64; CHUNK]],
+    t: usize,
+    c0: &[f64],
+    c1: &[f64],
+    frac: f64,
+    jumps: Jumps<'_>,
+) {
+    let t = t.min(CHUNK - 1);
+    match jumps {
+        Some((s, step, slope, offset)) => {
+            for &r in rows {
+                out[r][t] = c0[r] + frac * (c1[r] - c0[r]) + (step[r] + (slope[r] * s - offset[r]));
+            }
+        }
+        None => {
+            for &r in rows {
                 out[r][t] = c0[r] + frac * (c1[r] - c0[r]) + 0.0;
             }
         }
@@ -832,6 +908,33 @@ impl Prepared {
         record: bool,
         head0: f64,
     ) -> (Vec<Extremes>, Vec<Vec<f64>>) {
+        let (extremes, histories) = self.run_selected(speed, dt, steps, record, head0, None);
+        (extremes.into_iter().flatten().collect(), histories)
+    }
+
+    /// [`Prepared::run_from`] for the outputs marked in `selected` (all when `None`): their
+    /// extremes, in output order, `None` for an output left out; each evaluated output's
+    /// values are those of a run of every output, to the bit.
+    pub(crate) fn run_selected(
+        &self,
+        speed: f64,
+        dt: f64,
+        steps: usize,
+        record: bool,
+        head0: f64,
+        selected: Option<&[bool]>,
+    ) -> (Vec<Option<Extremes>>, Vec<Vec<f64>>) {
+        let chosen = |k: usize| selected.is_none_or(|s| s[k]);
+        let statics: Vec<usize> = (0..self.static_rows.len())
+            .filter(|&r| chosen(self.static_rows[r]))
+            .collect();
+        let accelerations: Vec<usize> = (0..self.acceleration_rows.len())
+            .filter(|&r| chosen(self.acceleration_rows[r]))
+            .collect();
+        let rows_of = Rows {
+            statics: &statics,
+            accelerations: &accelerations,
+        };
         // Row r is output order[r]: static-type rows first, then acceleration rows.
         let order: Vec<usize> = self
             .static_rows
@@ -844,8 +947,8 @@ impl Prepared {
         } else {
             Vec::new()
         };
-        let (running, between) =
-            self.run_rows(speed, dt, steps, record.then_some(&mut rows[..]), head0);
+        let run = (speed, dt, steps, head0);
+        let (running, between) = self.run_rows(run, record.then_some(&mut rows[..]), rows_of, None);
         let extreme = |(v, i): (f64, usize)| {
             let time = i as f64 * dt;
             Extreme {
@@ -854,22 +957,18 @@ impl Prepared {
                 head: speed * time,
             }
         };
-        let mut extremes = vec![
-            Extremes {
-                max: extreme((0.0, 0)),
-                min: extreme((0.0, 0)),
-            };
-            self.outputs.len()
-        ];
+        let mut extremes: Vec<Option<Extremes>> = vec![None; self.outputs.len()];
         let mut histories: Vec<Vec<f64>> =
             vec![Vec::new(); if record { self.outputs.len() } else { 0 }];
-        let mut seen = vec![false; self.outputs.len()];
         let at = |(value, time): (f64, f64)| Extreme {
             value,
             time,
             head: speed * time,
         };
         for (r, (&k, run)) in order.iter().zip(running).enumerate() {
+            if !chosen(k) {
+                continue;
+            }
             let mut e = Extremes {
                 max: extreme(run.max),
                 min: extreme(run.min),
@@ -883,33 +982,170 @@ impl Prepared {
             } else {
                 Vec::new()
             };
-            if seen[k] {
-                // The second side of a shear over a support: the larger of the two.
-                extremes[k] = extremes[k].merge(&e);
-                for (a, b) in histories.get_mut(k).into_iter().flatten().zip(history) {
-                    if b.abs() > a.abs() {
-                        *a = b;
+            match &mut extremes[k] {
+                Some(first) => {
+                    // The second side of a shear over a support: the larger of the two.
+                    *first = first.merge(&e);
+                    for (a, b) in histories.get_mut(k).into_iter().flatten().zip(history) {
+                        if b.abs() > a.abs() {
+                            *a = b;
+                        }
                     }
                 }
-            } else {
-                seen[k] = true;
-                extremes[k] = e;
-                if record {
-                    histories[k] = history;
+                slot => {
+                    *slot = Some(e);
+                    if record {
+                        histories[k] = history;
+                    }
                 }
             }
         }
         (extremes, histories)
     }
 
+    /// Per static-type row, the range of its static part over every head position: the
+    /// correction interpolated from the table plus the exact jumps, which is what the row
+    /// adds to its modal sum at any instant (0 before the train and once it has left), with a
+    /// magnitude for the rounding margin (see [`super::bounds`]). The part is piecewise linear
+    /// in the head position between the table's rows and the row's jump events, so its
+    /// extremes lie at those: each row of the table, and each event on both sides of its
+    /// jump. Zero for every row without the static correction. Independent of the speed.
+    pub(crate) fn static_ranges(&self) -> Vec<StaticRange> {
+        let nd = self.static_rows.len();
+        let zero = StaticRange {
+            min: 0.0,
+            max: 0.0,
+            scale: 0.0,
+        };
+        if self.correction.is_empty() {
+            return vec![zero; nd];
+        }
+        let mut events: Vec<Vec<JumpEvent>> = vec![Vec::new(); nd];
+        for e in &self.jump_events {
+            events[e.row].push(*e);
+        }
+        let table = &self.table;
+        let rows = table.rows;
+        let c = |k: usize, r: usize| self.correction[k * nd + r];
+        // The kernel's reading of the table at head position `at` (see `run_blocks`).
+        let inv_ds = 1.0 / table.spacing;
+        let last_row = rows.saturating_sub(1).min(i32::MAX as usize) as f64;
+        let read = |at: f64, r: usize| -> f64 {
+            let u = at * inv_ds;
+            let (k, f) = if u >= 0.0 && u < last_row {
+                let k = u as i32;
+                (k as usize, u - f64::from(k))
+            } else {
+                (rows.saturating_sub(2), 1.0)
+            };
+            c(k, r) + f * (c(k + 1, r) - c(k, r))
+        };
+        (0..nd)
+            .into_par_iter()
+            .map(|r| {
+                let mut range = zero;
+                // The jump part so far: [steps passed, slopes passed, their offsets].
+                let mut jumps = [0.0_f64; 3];
+                let ev = &events[r];
+                let mut next = 0;
+                // Each event on both sides of its jump, then the jump passed.
+                let pass = |e: &JumpEvent, range: &mut StaticRange, j: &mut [f64; 3]| {
+                    let cv = read(e.at, r);
+                    let left = cv + (j[0] + (j[1] * e.at - j[2]));
+                    let m = cv.abs() + j[0].abs() + (j[1] * e.at).abs() + j[2].abs();
+                    range.take(left, m);
+                    range.take(left + e.step, m + e.step.abs());
+                    j[0] += e.step;
+                    j[1] += e.slope;
+                    j[2] += e.slope * e.at;
+                };
+                for k in 0..rows {
+                    let sk = k as f64 * table.spacing;
+                    while next < ev.len() && ev[next].at <= sk {
+                        pass(&ev[next], &mut range, &mut jumps);
+                        next += 1;
+                    }
+                    let [step, slope, offset] = jumps;
+                    let cv = c(k, r);
+                    let m = cv.abs() + step.abs() + (slope * sk).abs() + offset.abs();
+                    range.take(cv + (step + (slope * sk - offset)), m);
+                }
+                for e in &ev[next..] {
+                    pass(e, &mut range, &mut jumps);
+                }
+                range
+            })
+            .collect()
+    }
+
+    /// Per output, bounds on every value the passage with modal peaks `peaks` evaluates for
+    /// it (at the steps, the corners and the jump events): (upper, lower) = (static max + B,
+    /// static min - B) for a static-type output, (B, -B) for an acceleration, with B =
+    /// sum_n |c_n| peak_n over the output's rows (both sides of a shear over a support), each
+    /// widened by the rounding margin of [`super::bounds::margin`]. Unbounded when a peak is
+    /// not finite. `ranges` from [`Prepared::static_ranges`].
+    pub(crate) fn output_bounds(&self, ranges: &[StaticRange], peaks: &ModalPeaks) -> Vec<Bound> {
+        let nb = self.table.blocks;
+        let mut bounds = vec![
+            Bound {
+                upper: f64::NEG_INFINITY,
+                lower: f64::INFINITY,
+            };
+            self.outputs.len()
+        ];
+        let weighted = |coef: &[Lane], p: &[f64]| -> f64 {
+            let mut sum = 0.0;
+            for (b, lane) in coef.iter().enumerate() {
+                for j in 0..LANES {
+                    sum += lane[j].abs() * p[b * LANES + j];
+                }
+            }
+            sum
+        };
+        let mut widen = |k: usize, upper: f64, lower: f64| {
+            let b = &mut bounds[k];
+            b.upper = b.upper.max(upper);
+            b.lower = b.lower.min(lower);
+        };
+        for (r, &k) in self.static_rows.iter().enumerate() {
+            let m = weighted(&self.static_coef[r * nb..(r + 1) * nb], &peaks.vectors);
+            let range = &ranges[r];
+            let e = super::bounds::margin(m + range.scale);
+            widen(k, range.max + m + e, range.min - m - e);
+        }
+        for (r, &k) in self.acceleration_rows.iter().enumerate() {
+            let m = weighted(
+                &self.acceleration_coef[r * nb..(r + 1) * nb],
+                &peaks.accelerations,
+            );
+            let e = super::bounds::margin(m);
+            widen(k, m + e, -m - e);
+        }
+        if !peaks.finite {
+            bounds.fill(Bound::UNBOUNDED);
+        }
+        bounds
+    }
+
+    /// The modal peaks of one passage ([`ModalPeaks`]) from the head at x = 0, with no row
+    /// evaluated: the modal pass alone, visiting every instant at which any row is evaluated.
+    pub(crate) fn modal_peaks(&self, speed: f64, dt: f64, steps: usize) -> ModalPeaks {
+        let mut peaks = ModalPeaks::new(self.table.blocks * LANES);
+        let none = Rows {
+            statics: &[],
+            accelerations: &[],
+        };
+        self.run_rows((speed, dt, steps, 0.0), None, none, Some(&mut peaks));
+        peaks
+    }
+
     /// The running extremes of every row at the steps and between them, in row order.
     fn run_rows(
         &self,
-        speed: f64,
-        dt: f64,
-        steps: usize,
+        run: Run,
         record: Record<'_>,
-        head0: f64,
+        rows: Rows<'_>,
+        peaks: Option<&mut ModalPeaks>,
     ) -> Extrema {
         // Where the processor has AVX, the same loop compiled for it: lane blocks of four
         // modes fill one register instead of two, and every value is formed by the same
@@ -919,9 +1155,9 @@ impl Prepared {
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: `run_rows_avx` needs AVX, which the processor has (checked just above).
             #[allow(unsafe_code)]
-            return unsafe { self.run_rows_avx(speed, dt, steps, record, head0) };
+            return unsafe { self.run_rows_avx(run, record, rows, peaks) };
         }
-        self.run_rows_any(speed, dt, steps, record, head0)
+        self.run_rows_any(run, record, rows, peaks)
     }
 
     /// [`Prepared::run_rows_any`] compiled for AVX (see [`Prepared::run_rows`]).
@@ -929,35 +1165,33 @@ impl Prepared {
     #[target_feature(enable = "avx")]
     fn run_rows_avx(
         &self,
-        speed: f64,
-        dt: f64,
-        steps: usize,
+        run: Run,
         record: Record<'_>,
-        head0: f64,
+        rows: Rows<'_>,
+        peaks: Option<&mut ModalPeaks>,
     ) -> Extrema {
-        self.run_rows_any(speed, dt, steps, record, head0)
+        self.run_rows_any(run, record, rows, peaks)
     }
 
     /// The step loop for the table's block count, in the instruction set of its caller.
     #[inline(always)]
     fn run_rows_any(
         &self,
-        speed: f64,
-        dt: f64,
-        steps: usize,
+        run: Run,
         record: Record<'_>,
-        head0: f64,
+        rows: Rows<'_>,
+        peaks: Option<&mut ModalPeaks>,
     ) -> Extrema {
         // A compile-time block count lets the compiler unroll the mode loops for the usual
         // cases (up to 24 modes); 0 is the general case.
         match self.table.blocks {
-            1 => self.run_blocks::<1>(speed, dt, steps, record, head0),
-            2 => self.run_blocks::<2>(speed, dt, steps, record, head0),
-            3 => self.run_blocks::<3>(speed, dt, steps, record, head0),
-            4 => self.run_blocks::<4>(speed, dt, steps, record, head0),
-            5 => self.run_blocks::<5>(speed, dt, steps, record, head0),
-            6 => self.run_blocks::<6>(speed, dt, steps, record, head0),
-            _ => self.run_blocks::<0>(speed, dt, steps, record, head0),
+            1 => self.run_blocks::<1>(run, record, rows, peaks),
+            2 => self.run_blocks::<2>(run, record, rows, peaks),
+            3 => self.run_blocks::<3>(run, record, rows, peaks),
+            4 => self.run_blocks::<4>(run, record, rows, peaks),
+            5 => self.run_blocks::<5>(run, record, rows, peaks),
+            6 => self.run_blocks::<6>(run, record, rows, peaks),
+            _ => self.run_blocks::<0>(run, record, rows, peaks),
         }
     }
 
@@ -969,15 +1203,24 @@ impl Prepared {
     #[inline(always)]
     fn run_blocks<const NB: usize>(
         &self,
-        speed: f64,
-        dt: f64,
-        steps: usize,
+        (speed, dt, steps, head0): Run,
         mut record: Record<'_>,
-        head0: f64,
+        rows: Rows<'_>,
+        mut peaks: Option<&mut ModalPeaks>,
     ) -> Extrema {
         let nb = if NB > 0 { NB } else { self.table.blocks };
         let nd = self.static_rows.len();
         let na = self.acceleration_rows.len();
+        // The rows evaluated (all of them, or those a bound could not rule out), and whether
+        // the modal peaks are tracked: then every instant any row would be evaluated at is
+        // visited, evaluated rows or not.
+        let all_static = rows.statics.len() == nd;
+        let mut wanted = vec![false; nd];
+        for &r in rows.statics {
+            wanted[r] = true;
+        }
+        let tracking = peaks.is_some();
+        let corners_wanted = (!rows.accelerations.is_empty() || tracking) && na > 0;
         let coef: Vec<StepCoefficients> = self
             .omegas
             .iter()
@@ -1232,7 +1475,7 @@ impl Prepared {
                         }
                     }
                 }
-                if kinked && na > 0 {
+                if kinked && corners_wanted {
                     // The kinks passed in this step, each at fraction theta of it: the modal
                     // load there, then every acceleration row's value.
                     let passed = &kinks[kinks_from..kink_cursor];
@@ -1252,8 +1495,14 @@ impl Prepared {
                             &mut acc_at,
                         );
                         let time = ((i - 1) as f64 + theta) * dt;
-                        for (r, e) in between_acc.iter_mut().enumerate() {
+                        for &r in rows.accelerations {
+                            let e = &mut between_acc[r];
                             e.take(lane_dot(&ac[r * nb..(r + 1) * nb], &acc_at), time);
+                        }
+                        if let Some(p) = peaks.as_deref_mut() {
+                            for (b, x) in acc_at.iter().enumerate() {
+                                ModalPeaks::take(&mut p.accelerations, &mut p.finite, b, x);
+                            }
                         }
                     }
                 }
@@ -1272,7 +1521,8 @@ impl Prepared {
                             let at = e.at;
                             let (ka, fa) = locate(at);
                             let theta = ((at - prev_s) / (s - prev_s)).clamp(0.0, 1.0);
-                            if at != z_at_s {
+                            let r = e.row;
+                            if (wanted[r] || tracking) && at != z_at_s {
                                 let passed = &kinks[kinks_from..kink_cursor];
                                 let ramps = (&ramp_slope[..], &ramp_offset[..], passed);
                                 let rows = load_rows(ka);
@@ -1288,8 +1538,12 @@ impl Prepared {
                                     &mut z_at,
                                 );
                                 z_at_s = at;
+                                if let Some(p) = peaks.as_deref_mut() {
+                                    for (b, x) in z_at.iter().enumerate() {
+                                        ModalPeaks::take(&mut p.vectors, &mut p.finite, b, x);
+                                    }
+                                }
                             }
-                            let r = e.row;
                             // An event lies on the table (at most at its end, where the last
                             // force leaves), but `locate` counts the end's row as past it when
                             // the end falls on a row: the correction is read there, since the
@@ -1299,13 +1553,15 @@ impl Prepared {
                             } else {
                                 (ka, fa)
                             };
-                            let (c0, c1) = correction_rows(kc);
-                            let jump = jump_step[r] + (jump_slope[r] * at - jump_offset[r]);
-                            let left = lane_dot(&dc[r * nb..(r + 1) * nb], &z_at)
-                                + (c0[r] + fc * (c1[r] - c0[r]) + jump);
-                            let time = ((i - 1) as f64 + theta) * dt;
-                            between_static[r].take(left, time);
-                            between_static[r].take(left + e.step, time);
+                            if wanted[r] {
+                                let (c0, c1) = correction_rows(kc);
+                                let jump = jump_step[r] + (jump_slope[r] * at - jump_offset[r]);
+                                let left = lane_dot(&dc[r * nb..(r + 1) * nb], &z_at)
+                                    + (c0[r] + fc * (c1[r] - c0[r]) + jump);
+                                let time = ((i - 1) as f64 + theta) * dt;
+                                between_static[r].take(left, time);
+                                between_static[r].take(left + e.step, time);
+                            }
                             jump_step[r] += e.step;
                             jump_slope[r] += e.slope;
                             jump_offset[r] += e.slope * at;
@@ -1324,31 +1580,49 @@ impl Prepared {
                     }
                     let out = &mut chunk.correction[..];
                     let jumps = (s, &jump_step[..], &jump_slope[..], &jump_offset[..]);
-                    if i == 0 {
-                        // The correction rows at head position 0 with the jumps at the head.
+                    // The correction rows at head position 0 with the jumps at the head; past
+                    // the table the train has left: the correction rows and the jumps are zero.
+                    let (c0, c1, w, jumps) = if i == 0 {
                         let (c0, c1) = correction_rows(0);
-                        step_correction(out, t, c0, c1, 0.0, Some(jumps));
+                        (c0, c1, 0.0, Some(jumps))
                     } else {
-                        // Past the table the train has left: the correction rows and the
-                        // jumps are zero.
                         let (c0, c1) = correction_rows(k);
-                        step_correction(out, t, c0, c1, frac, (!past).then_some(jumps));
+                        (c0, c1, frac, (!past).then_some(jumps))
+                    };
+                    if all_static {
+                        step_correction(out, t, c0, c1, w, jumps);
+                    } else {
+                        step_correction_of(rows.statics, out, t, c0, c1, w, jumps);
                     }
                 }
                 prev_s = s;
             }
+            if let Some(p) = peaks.as_deref_mut() {
+                for (m, (z, acc)) in chunk.z.iter().zip(&chunk.acc).enumerate() {
+                    for t in 0..n {
+                        let (a, b) = (z[t].abs(), acc[t].abs());
+                        p.finite &= a.is_finite() && b.is_finite();
+                        p.vectors[m] = if a > p.vectors[m] { a } else { p.vectors[m] };
+                        p.accelerations[m] = if b > p.accelerations[m] {
+                            b
+                        } else {
+                            p.accelerations[m]
+                        };
+                    }
+                }
+            }
             let values = &mut values[..n];
-            for (r, run) in running[..nd].iter_mut().enumerate() {
+            for &r in rows.statics {
                 let plus = chunk.correction.get(r);
                 row_sums::<NB>(nb, &dc[r * nb..(r + 1) * nb], &chunk.z, plus, values);
-                run.update(first, values);
+                running[r].update(first, values);
                 if let Some(h) = &mut record {
                     h[r][first..first + n].copy_from_slice(values);
                 }
             }
-            for (r, run) in running[nd..].iter_mut().enumerate() {
+            for &r in rows.accelerations {
                 row_sums::<NB>(nb, &ac[r * nb..(r + 1) * nb], &chunk.acc, None, values);
-                run.update(first, values);
+                running[nd + r].update(first, values);
                 if let Some(h) = &mut record {
                     h[nd + r][first..first + n].copy_from_slice(values);
                 }
@@ -1362,6 +1636,176 @@ impl Prepared {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The deck-like outputs of a two-span beam under a short train: every quantity at
+    /// several sections, over the inner support and at the abutments.
+    fn bounded_case(count: usize, corrected: bool) -> (Prepared, SolverOptions) {
+        use crate::dynamics::Span;
+        let span = Span {
+            length: 20.0,
+            ei: 6e10,
+            mass: 15e3,
+        };
+        let beam = Beam {
+            spans: vec![span, span],
+        };
+        let train = LoadTrain::cars("t", 3, 18.0, 400e3, 4);
+        let mut outputs = vec![];
+        for x in [0.0, 3.0, 7.5, 10.0, 20.0, 26.0, 30.0, 40.0] {
+            outputs.extend([
+                Output::deflection(x),
+                Output::acceleration(x),
+                Output::bending_moment(x),
+                Output::shear(x),
+                Output::rotation(x),
+            ]);
+        }
+        outputs.extend([0.0, 20.0, 40.0].map(Output::reaction));
+        prepared(&beam, &train, &outputs, count, corrected)
+    }
+
+    /// `outputs` of `beam` under `train` prepared with `count` modes, 2 % damping, with or
+    /// without the static correction, and the options used.
+    fn prepared(
+        beam: &Beam,
+        train: &LoadTrain,
+        outputs: &[Output],
+        count: usize,
+        corrected: bool,
+    ) -> (Prepared, SolverOptions) {
+        use crate::dynamics::{ModeSelection, compute_modes};
+        let modes = compute_modes(beam, &ModeSelection::Count(count)).unwrap();
+        let options = SolverOptions {
+            static_correction: corrected,
+            ..SolverOptions::default()
+        };
+        let damping = Damping::Uniform(0.02);
+        let prep = prepare(beam, &modes, &damping, train, outputs, &options).unwrap();
+        (prep, options)
+    }
+
+    /// A run of some outputs gives each of them the bits of a run of all outputs (times and
+    /// head positions included), and nothing for the others.
+    #[test]
+    fn a_run_of_some_outputs_gives_them_the_bits_of_a_run_of_all() {
+        for (count, corrected) in [(3, true), (7, true), (3, false)] {
+            let (prep, options) = bounded_case(count, corrected);
+            let m = prep.outputs.len();
+            for speed in [90.0 / 3.6, 233.0 / 3.6] {
+                let (dt, steps) = prep.steps(speed, &options).unwrap();
+                let (all, _) = prep.run(speed, dt, steps, false);
+                for pick in [3_usize, 5, 7] {
+                    let mask: Vec<bool> = (0..m).map(|k| k % pick == 1).collect();
+                    let (some, _) = prep.run_selected(speed, dt, steps, false, 0.0, Some(&mask));
+                    for k in 0..m {
+                        let bits = |e: &Extremes| {
+                            [e.max.value, e.max.time, e.max.head, e.min.value, e.min.time]
+                                .map(f64::to_bits)
+                        };
+                        match some[k] {
+                            Some(e) => {
+                                assert!(mask[k]);
+                                assert_eq!(bits(&e), bits(&all[k]), "output {k}");
+                            }
+                            None => assert!(!mask[k], "output {k} missing"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Every output's extremes over a passage (the steps, the corners and the jump events)
+    /// lie within the bounds from the modal pass alone, at low and at resonant speeds, with
+    /// and without the static correction; and the bounds are not vacuous: with one mode an
+    /// acceleration is phi(x) times the modal acceleration, so its bound is its peak magnitude
+    /// to the rounding margin.
+    #[test]
+    fn every_value_lies_within_its_bound_and_one_mode_attains_it() {
+        for (count, corrected) in [(1, true), (3, true), (8, true), (3, false)] {
+            let (prep, options) = bounded_case(count, corrected);
+            let ranges = prep.static_ranges();
+            for kmh in [40.0, 157.0, 260.0, 320.0] {
+                let speed = kmh / 3.6;
+                let (dt, steps) = prep.steps(speed, &options).unwrap();
+                let peaks = prep.modal_peaks(speed, dt, steps);
+                assert!(peaks.finite);
+                let bounds = prep.output_bounds(&ranges, &peaks);
+                let (all, _) = prep.run(speed, dt, steps, false);
+                for (k, (b, e)) in bounds.iter().zip(&all).enumerate() {
+                    assert!(b.upper.is_finite() && b.lower.is_finite());
+                    assert!(
+                        e.max.value <= b.upper && e.min.value >= b.lower,
+                        "{count} modes, {kmh} km/h, output {k} ({:?}): [{}, {}] not in [{}, {}]",
+                        prep.outputs[k],
+                        e.min.value,
+                        e.max.value,
+                        b.lower,
+                        b.upper
+                    );
+                    if count == 1 && prep.outputs[k].quantity == Quantity::Acceleration {
+                        let peak = e.max.value.max(-e.min.value);
+                        assert!(
+                            (b.upper - peak).abs() <= 1e-8 * peak.max(1e-12),
+                            "output {k}: bound {} against peak {peak}",
+                            b.upper
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The static part's range over head positions is the exact crawl's (the quasi-static
+    /// value of the output) to the table's interpolation, 0 included: the crawl extremes come
+    /// from a separate golden-section search on the exact influence line.
+    #[test]
+    fn the_static_range_is_the_crawl_range() {
+        let (prep, _) = bounded_case(3, true);
+        let ranges = prep.static_ranges();
+        for (r, &k) in prep.static_rows.iter().enumerate() {
+            let crawl = prep.statics[k].expect("a static-type output has its crawl");
+            let range = ranges[r];
+            let scale = crawl.max.value.abs().max(crawl.min.value.abs());
+            if scale == 0.0 {
+                continue;
+            }
+            let (hi, lo) = (crawl.max.value.max(0.0), crawl.min.value.min(0.0));
+            // A shear over the support has two rows, each of which lies within the output's
+            // crawl; the others match it.
+            assert!(
+                range.max <= hi + 1e-4 * scale,
+                "row {r}: {} > {hi}",
+                range.max
+            );
+            assert!(
+                range.min >= lo - 1e-4 * scale,
+                "row {r}: {} < {lo}",
+                range.min
+            );
+            let two_sided = prep.static_rows.iter().filter(|&&j| j == k).count() == 2;
+            if !two_sided {
+                assert!(
+                    (range.max - hi).abs() <= 1e-3 * scale,
+                    "row {r}: {} vs {hi}",
+                    range.max
+                );
+                assert!(
+                    (range.min - lo).abs() <= 1e-3 * scale,
+                    "row {r}: {} vs {lo}",
+                    range.min
+                );
+            }
+        }
+    }
+
+    /// Every row of `prep`: (static-type rows, acceleration rows).
+    fn every_row(prep: &Prepared) -> (Vec<usize>, Vec<usize>) {
+        (
+            (0..prep.static_rows.len()).collect(),
+            (0..prep.acceleration_rows.len()).collect(),
+        )
+    }
 
     /// A deterministic spread of values of both signs and several magnitudes.
     fn value(i: usize) -> f64 {
@@ -1461,7 +1905,7 @@ mod tests {
     /// AVX both calls take the baseline build and the test shows nothing.
     #[test]
     fn the_avx_build_gives_the_baseline_bits() {
-        use crate::dynamics::{ModeSelection, Span, compute_modes};
+        use crate::dynamics::Span;
         let span = Span {
             length: 25.0,
             ei: 1.2e11,
@@ -1482,27 +1926,20 @@ mod tests {
             Output::acceleration(37.5),
         ];
         for (count, corrected) in [(20, true), (30, true), (20, false)] {
-            let modes = compute_modes(&beam, &ModeSelection::Count(count)).unwrap();
-            let options = SolverOptions {
-                static_correction: corrected,
-                ..SolverOptions::default()
-            };
-            let prep = prepare(
-                &beam,
-                &modes,
-                &Damping::Uniform(0.02),
-                &train,
-                &outputs,
-                &options,
-            )
-            .unwrap();
+            let (prep, options) = prepared(&beam, &train, &outputs, count, corrected);
             let speed = 250.0 / 3.6;
             let (dt, steps) = prep.steps(speed, &options).unwrap();
             let rows = prep.static_rows.len() + prep.acceleration_rows.len();
             let mut dispatched = vec![vec![0.0; steps + 1]; rows];
             let mut baseline = vec![vec![0.0; steps + 1]; rows];
-            let (a, a_between) = prep.run_rows(speed, dt, steps, Some(&mut dispatched), -0.3);
-            let (b, b_between) = prep.run_rows_any(speed, dt, steps, Some(&mut baseline), -0.3);
+            let (st, ac) = every_row(&prep);
+            let all = Rows {
+                statics: &st,
+                accelerations: &ac,
+            };
+            let run = (speed, dt, steps, -0.3);
+            let (a, a_between) = prep.run_rows(run, Some(&mut dispatched), all, None);
+            let (b, b_between) = prep.run_rows_any(run, Some(&mut baseline), all, None);
             let bits = |r: &Running| (r.max.0.to_bits(), r.max.1, r.min.0.to_bits(), r.min.1);
             assert_eq!(
                 a.iter().map(bits).collect::<Vec<_>>(),

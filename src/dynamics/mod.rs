@@ -17,6 +17,7 @@
 //! only at the interface).
 
 pub mod beam;
+mod bounds;
 pub mod derived;
 pub mod error;
 pub(crate) mod hermite;
@@ -41,9 +42,10 @@ pub use output::{
     Extreme, Extremes, Output, Quantity, StaticExtreme, StaticExtremes, SweepExtreme, SweepExtremes,
 };
 pub use response::{
-    Passage, PlacedExtreme, PointOutputs, PointPeak, QuantityPeaks, SpeedPeaks, SpeedResult,
-    SweepEnvelope, SweepResult, passage, passage_outputs, point_outputs, sweep, sweep_envelope,
-    sweep_outputs, sweep_outputs_with_progress, sweep_with_progress,
+    EnvelopeOptions, Passage, PlacedExtreme, PointOutputs, PointPeak, QuantityPeaks, SpeedPeaks,
+    SpeedResult, SweepEnvelope, SweepResult, TrainExtreme, TrainsEnvelope, passage,
+    passage_outputs, point_outputs, sweep, sweep_envelope, sweep_envelope_trains, sweep_outputs,
+    sweep_outputs_with_progress, sweep_with_progress,
 };
 pub use row::{Girder, GirderSweep, JointSweep, Row, RowSweep, row_sweep};
 pub use statics::{

@@ -507,11 +507,15 @@ pub struct PlacedExtreme {
     pub head: f64,
 }
 
-/// Per quantity of `outputs`, the extremes over its outputs of one speed's `extremes` (in
-/// output order).
-fn speed_peaks(speed: f64, outputs: &[Output], extremes: &[Extremes]) -> SpeedPeaks {
+/// Per quantity, the extremes over its outputs of one speed's `extremes` (pairs of an output
+/// and its extremes, in output order; the first output on a tie), the quantities in the order
+/// they first appear.
+pub(crate) fn speed_peaks<'a>(
+    speed: f64,
+    extremes: impl IntoIterator<Item = (&'a Output, &'a Extremes)>,
+) -> SpeedPeaks {
     let mut quantities: Vec<QuantityPeaks> = vec![];
-    for (o, e) in outputs.iter().zip(extremes) {
+    for (o, e) in extremes {
         let at = |x: &super::output::Extreme| PlacedExtreme {
             value: x.value,
             x: o.x,
@@ -533,13 +537,146 @@ fn speed_peaks(speed: f64, outputs: &[Output], extremes: &[Extremes]) -> SpeedPe
     SpeedPeaks { speed, quantities }
 }
 
+/// How [`sweep_envelope`] evaluates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvelopeOptions {
+    /// The quantities whose extremes over the outputs are kept per speed
+    /// ([`SweepEnvelope::per_speed`]); the others are left out of it.
+    pub per_speed: Vec<Quantity>,
+    /// When set, the per-speed extremes are read only as the largest magnitude over each range
+    /// of speeds from the first up to one of these tops (m/s; a speed v lies in a range when v
+    /// <= top) and over every train, as a check over a speed range reads them: a speed and
+    /// train whose bound cannot reach the largest magnitude found in its ranges keeps no
+    /// entry for that quantity, and a speed above every top none (with `bounds` only).
+    pub per_speed_tops: Option<Vec<f64>>,
+    /// Evaluate an output at a speed only where its bound could change the envelope or the
+    /// per-speed extremes ([`super::bounds`]): the same result, to the bit, at a fraction of the
+    /// work. Off: every output at every speed (the reference the tests compare it with).
+    pub bounds: bool,
+}
+
+impl EnvelopeOptions {
+    /// Every quantity per speed, with the bounds.
+    pub fn all_per_speed() -> Self {
+        EnvelopeOptions {
+            per_speed: vec![
+                Quantity::Deflection,
+                Quantity::Acceleration,
+                Quantity::BendingMoment,
+                Quantity::Shear,
+                Quantity::Rotation,
+                Quantity::Reaction,
+            ],
+            per_speed_tops: None,
+            bounds: true,
+        }
+    }
+}
+
+/// One extreme over speeds and trains, with the index of the train giving it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TrainExtreme {
+    pub extreme: SweepExtreme,
+    pub train: usize,
+}
+
+/// The envelope of one output list over speeds and several trains ([`sweep_envelope_trains`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainsEnvelope {
+    /// The outputs evaluated.
+    pub outputs: Vec<Output>,
+    /// Per output, [maximum, minimum] over every speed and train (the first train, then the
+    /// first speed, on a tie).
+    pub extremes: Vec<[TrainExtreme; 2]>,
+    /// Per train, the exact quasi-static crawl of each static-type output (`None` for
+    /// acceleration).
+    pub statics: Vec<Vec<Option<StaticExtremes>>>,
+    /// Per speed (in the order of `speeds`), per train: the extremes over the outputs of each
+    /// quantity kept per speed ([`EnvelopeOptions`]; a quantity with no entry there under
+    /// [`EnvelopeOptions::per_speed_tops`] is left out).
+    pub per_speed: Vec<Vec<SpeedPeaks>>,
+}
+
+/// [`sweep_envelope`] of every train of `trains` in turn, merged over trains: with
+/// `envelope.bounds` each train's outputs are evaluated only where they could change the
+/// envelope of the trains before it and its own (the same result as evaluating every output of
+/// every train at every speed, to the bit; [`super::bounds`]). Only one train's tables are held
+/// at a time. Calls `done` once per speed and train.
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_envelope_trains(
+    beam: &Beam,
+    modes: &Modes,
+    damping: &Damping,
+    trains: &[&LoadTrain],
+    outputs: &[Output],
+    speeds: &[f64],
+    options: &SolverOptions,
+    envelope: &EnvelopeOptions,
+    done: &(dyn Fn() + Sync),
+) -> Result<TrainsEnvelope, AnalysisError> {
+    let mut statics = vec![];
+    let mut by_train: Vec<Vec<SpeedPeaks>> = vec![];
+    let extremes = if envelope.bounds {
+        let tops = envelope.per_speed_tops.as_ref().map_or(0, Vec::len);
+        let kept = envelope.per_speed.len();
+        let mut carry = super::bounds::Carry::new(outputs.len(), kept, tops);
+        for (t, train) in trains.iter().enumerate() {
+            let prep = prepare_sweep(beam, modes, damping, train, outputs, speeds, options)?;
+            let per =
+                super::bounds::envelope(&prep, t, speeds, options, envelope, &mut carry, done)?;
+            statics.push(prep.statics.clone());
+            by_train.push(per);
+        }
+        carry.extremes().ok_or(AnalysisError::NoSpeeds)?
+    } else {
+        let mut best: Option<Vec<[TrainExtreme; 2]>> = None;
+        for (t, train) in trains.iter().enumerate() {
+            let env = sweep_envelope(
+                beam, modes, damping, train, outputs, speeds, options, envelope, done,
+            )?;
+            let here = env
+                .extremes
+                .iter()
+                .map(|e| [e.max, e.min].map(|extreme| TrainExtreme { extreme, train: t }));
+            // An earlier train keeps a tie.
+            best = Some(match best {
+                None => here.collect(),
+                Some(b) => b
+                    .into_iter()
+                    .zip(here)
+                    .map(|([a, c], [x, y])| {
+                        [
+                            larger(a, x, |e| e.extreme.value),
+                            smaller(c, y, |e| e.extreme.value),
+                        ]
+                    })
+                    .collect(),
+            });
+            statics.push(env.statics);
+            by_train.push(env.per_speed);
+        }
+        best.ok_or(AnalysisError::NoSpeeds)?
+    };
+    let per_speed = (0..speeds.len())
+        .map(|i| by_train.iter().map(|p| p[i].clone()).collect())
+        .collect();
+    Ok(TrainsEnvelope {
+        outputs: outputs.to_vec(),
+        extremes,
+        statics,
+        per_speed,
+    })
+}
+
 /// The envelope over speeds ([`SweepExtremes`]) of every output in `outputs` (positions on
 /// supports allowed) at every speed in `speeds` (m/s), evaluated in parallel like
 /// [`sweep_outputs`] and with the same numbers, but folded as it goes: memory holds one
-/// extremes list per worker, never one per speed, and no history is recorded. For long output
-/// lists over many speeds (the envelope along the deck). The first speed wins a tie. Also
-/// keeps, per speed, the extremes over positions of each quantity ([`SpeedPeaks`]: a few
-/// numbers per speed, whatever the number of outputs). Calls `done` once after each speed.
+/// extremes list per speed at most, never a history. For long output lists over many speeds
+/// (the envelope along the deck). The first speed wins a tie. Also keeps, per speed, the
+/// extremes over positions of each quantity of `envelope.per_speed` ([`SpeedPeaks`]: a few
+/// numbers per speed, whatever the number of outputs). With `envelope.bounds`, an output is
+/// evaluated at a speed only where it could change either ([`super::bounds`]), with the same
+/// result. Calls `done` once after each speed.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_envelope(
     beam: &Beam,
@@ -549,43 +686,66 @@ pub fn sweep_envelope(
     outputs: &[Output],
     speeds: &[f64],
     options: &SolverOptions,
+    envelope: &EnvelopeOptions,
     done: &(dyn Fn() + Sync),
 ) -> Result<SweepEnvelope, AnalysisError> {
     let prep = prepare_sweep(beam, modes, damping, train, outputs, speeds, options)?;
-    let merge = |a: Vec<SweepExtremes>, b: Vec<SweepExtremes>| -> Vec<SweepExtremes> {
-        a.into_iter()
-            .zip(b)
-            .map(|(a, b)| SweepExtremes {
-                max: larger(a.max, b.max, |e| e.value),
-                min: smaller(a.min, b.min, |e| e.value),
+    let keep = &envelope.per_speed;
+    let (extremes, per_speed) = if envelope.bounds {
+        let tops = envelope.per_speed_tops.as_ref().map_or(0, Vec::len);
+        let mut carry = super::bounds::Carry::new(outputs.len(), keep.len(), tops);
+        let per_speed =
+            super::bounds::envelope(&prep, 0, speeds, options, envelope, &mut carry, done)?;
+        let extremes = carry
+            .extremes()
+            .ok_or(AnalysisError::NoSpeeds)?
+            .into_iter()
+            .map(|[max, min]| SweepExtremes {
+                max: max.extreme,
+                min: min.extreme,
             })
-            .collect()
-    };
-    // rayon's reduce combines neighbours in speed order, so the first speed keeps a tie and
-    // the per-speed peaks stay in speed order.
-    let (extremes, per_speed) = speeds
-        .par_iter()
-        .map(|&speed| {
-            let (dt, steps) = prep.steps(speed, options)?;
-            let (extremes, _) = prep.run(speed, dt, steps, false);
-            done();
-            let peaks = speed_peaks(speed, outputs, &extremes);
-            Ok((
-                extremes
+            .collect();
+        (extremes, per_speed)
+    } else {
+        let merge = |a: Vec<SweepExtremes>, b: Vec<SweepExtremes>| -> Vec<SweepExtremes> {
+            a.into_iter()
+                .zip(b)
+                .map(|(a, b)| SweepExtremes {
+                    max: larger(a.max, b.max, |e| e.value),
+                    min: smaller(a.min, b.min, |e| e.value),
+                })
+                .collect()
+        };
+        // rayon's reduce combines neighbours in speed order, so the first speed keeps a tie
+        // and the per-speed peaks stay in speed order.
+        speeds
+            .par_iter()
+            .map(|&speed| {
+                let (dt, steps) = prep.steps(speed, options)?;
+                let (extremes, _) = prep.run(speed, dt, steps, false);
+                done();
+                let kept = outputs
                     .iter()
-                    .map(|e| SweepExtremes {
-                        max: SweepExtreme::at(speed, &e.max),
-                        min: SweepExtreme::at(speed, &e.min),
-                    })
-                    .collect::<Vec<_>>(),
-                vec![peaks],
-            ))
-        })
-        .try_reduce_with(|(a, mut pa), (b, pb)| {
-            pa.extend(pb);
-            Ok((merge(a, b), pa))
-        })
-        .unwrap_or(Err(AnalysisError::NoSpeeds))?;
+                    .zip(&extremes)
+                    .filter(|(o, _)| keep.contains(&o.quantity));
+                let peaks = speed_peaks(speed, kept);
+                Ok((
+                    extremes
+                        .iter()
+                        .map(|e| SweepExtremes {
+                            max: SweepExtreme::at(speed, &e.max),
+                            min: SweepExtreme::at(speed, &e.min),
+                        })
+                        .collect::<Vec<_>>(),
+                    vec![peaks],
+                ))
+            })
+            .try_reduce_with(|(a, mut pa), (b, pb)| {
+                pa.extend(pb);
+                Ok((merge(a, b), pa))
+            })
+            .unwrap_or(Err(AnalysisError::NoSpeeds))?
+    };
     Ok(SweepEnvelope {
         outputs: outputs.to_vec(),
         extremes,

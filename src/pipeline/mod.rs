@@ -220,8 +220,12 @@ pub fn analyze_with_deck(
     };
     // Measured peaks are compared at their own speeds.
     needs.extra_speeds.extend(measured::measured_speeds(design));
-    // The envelope along the deck, when the caller asks for it beyond the rules' needs.
-    needs.deck |= deck;
+    // The envelope along the deck, when the caller asks for it beyond the rules' needs, with
+    // every quantity per speed.
+    if deck {
+        needs.deck = true;
+        needs.deck_per_speed = None;
+    }
     analysis::analyze_with_progress(design, &needs, progress).map_err(|e| analysis_error(design, e))
 }
 

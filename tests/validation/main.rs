@@ -8,6 +8,7 @@ mod support;
 mod clough_penzien_1993;
 mod convergence_sweep_step;
 mod deck_acceleration_mode2_yang_1997;
+mod deck_bounds_exact;
 mod deck_timoshenko_gere_1961;
 mod en1991_2;
 mod en1991_2_load_models;

@@ -285,6 +285,25 @@ pub fn analysis_needs(rules: &RuleSet, design: &Design) -> Result<AnalysisNeeds,
         // The envelope along the deck is the caller's to ask for (see `pipeline::analyze`),
         // unless a check of the set reads it (load effects, accelerations along the deck).
         deck: rules.checks.iter().any(|c| c.kind.reads_deck()),
+        // The checks read the deck's per-speed extremes of acceleration alone, and only as the
+        // peak over each check's speeds (`speeds_in_range`); the load effects read the
+        // envelope.
+        deck_per_speed: Some(vec![crate::dynamics::Quantity::Acceleration]),
+        deck_per_speed_tops: Some(
+            rules
+                .checks
+                .iter()
+                .filter(|c| {
+                    matches!(
+                        c.kind,
+                        CheckKind::MaxAcceleration { .. }
+                            | CheckKind::MaxDeckAccelerationByTrack { .. }
+                    )
+                })
+                .filter_map(|c| c.kind.speed_factor())
+                .map(|factor| range_top(design, factor))
+                .collect(),
+        ),
     })
 }
 
@@ -441,10 +460,16 @@ fn evaluate_check(
 }
 
 fn speeds_in_range(a: &Analysis, design: &Design, factor: f64) -> Vec<usize> {
-    let top = factor * design.design_speed * (1.0 + 1e-9);
+    let top = range_top(design, factor);
     (0..a.speeds.len())
         .filter(|&i| a.speeds[i] <= top)
         .collect()
+}
+
+/// The top of a check's speed range, m/s: `factor` × the design speed, a hair above so that a
+/// speed on it is in (a speed v is in the range when v <= top).
+fn range_top(design: &Design, factor: f64) -> f64 {
+    factor * design.design_speed * (1.0 + 1e-9)
 }
 
 /// The worst (largest) value of `f` over speeds in range, points and trains:
