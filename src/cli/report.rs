@@ -7,7 +7,7 @@
 use super::CliError;
 use super::args::ReportArgs;
 use super::check::{self, check_design};
-use guideway::report::{self, build};
+use guideway::report;
 use std::path::PathBuf;
 
 pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
@@ -45,46 +45,7 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
         })?;
     }
     let date = report::report_date();
-    // The figure shows the time history at the speed and train of the governing check.
-    let governing = c.governing_passage()?;
-    let d = &c.design.design;
-    let mut view = build::build(
-        d,
-        &c.rules.rules,
-        &c.analysis,
-        &c.outcome.findings,
-        c.outcome.status,
-        governing.as_ref().map(|(_, _, p)| p),
-        &build::Provenance {
-            design_file: &a.file.display().to_string(),
-            design_sha256: &c.design.sha256,
-            rules_file: &c.rules.file,
-            rules_sha256: &c.rules.sha256,
-            date: &date,
-        },
-    );
-    view.load_effects = c.outcome.comparison.as_ref().map(build::load_effects);
-    view.plots.measured_histories = c
-        .measured_passages()?
-        .iter()
-        .filter_map(|m| {
-            build::measured_history(
-                d,
-                &m.passage,
-                &m.train,
-                m.point,
-                &m.history.file,
-                &m.history.time_s,
-                &m.history.deflection_mm,
-            )
-        })
-        .collect();
-    // With several trains, the history figure says whose passage it is.
-    if let (Some(h), Some((_, train, _))) = (view.plots.history.as_mut(), &governing)
-        && d.trains.len() > 1
-    {
-        h.train = d.trains.get(*train).map(|t| t.load.name.clone());
-    }
+    let view = report::view(&c, &a.file.display().to_string(), &date)?;
     let rendered = report::render_both(&view, a.templates.as_deref());
     let (html, pdf) = rendered.map_err(|e| match e {
         report::ReportError::TemplateRead { .. } | report::ReportError::Html { .. } => {

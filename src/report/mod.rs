@@ -47,10 +47,65 @@ pub fn render_both(
     templates_dir: Option<&Path>,
 ) -> Result<(String, Vec<u8>), ReportError> {
     let plots = plots::draw_all(view)?;
-    Ok((
-        html::render(view, &plots, templates_dir)?,
-        pdf::render(view, &plots)?,
-    ))
+    // The two renderings share nothing but the view and the figures: on two cores the PDF's
+    // layout (most of a small report's time) runs beside the HTML.
+    let (html, pdf) = rayon::join(
+        || html::render(view, &plots, templates_dir),
+        || pdf::render(view, &plots),
+    );
+    Ok((html?, pdf?))
+}
+
+/// The report view of a checked design: the view [`build::build`] makes from the check's own
+/// result, with the load-effect comparison, each measured history beside the computed passage
+/// at its speed, and the governing passage's train named when there are several. It reads
+/// what the check computed and analyses nothing again: the only passages it runs are the ones
+/// its figures draw (the governing case's history, and one per measured history).
+pub fn view(
+    c: &crate::pipeline::Checked,
+    design_file: &str,
+    date: &str,
+) -> Result<ReportView, crate::pipeline::CheckError> {
+    let governing = c.governing_passage()?;
+    let d = &c.design.design;
+    let mut view = build::build(
+        d,
+        &c.rules.rules,
+        &c.analysis,
+        &c.outcome.findings,
+        c.outcome.status,
+        governing.as_ref().map(|(_, _, p)| p),
+        &build::Provenance {
+            design_file,
+            design_sha256: &c.design.sha256,
+            rules_file: &c.rules.file,
+            rules_sha256: &c.rules.sha256,
+            date,
+        },
+    );
+    view.load_effects = c.outcome.comparison.as_ref().map(build::load_effects);
+    view.plots.measured_histories = c
+        .measured_passages()?
+        .iter()
+        .filter_map(|m| {
+            build::measured_history(
+                d,
+                &m.passage,
+                &m.train,
+                m.point,
+                &m.history.file,
+                &m.history.time_s,
+                &m.history.deflection_mm,
+            )
+        })
+        .collect();
+    // With several trains, the history figure says whose passage it is.
+    if let (Some(h), Some((_, train, _))) = (view.plots.history.as_mut(), &governing)
+        && d.trains.len() > 1
+    {
+        h.train = d.trains.get(*train).map(|t| t.load.name.clone());
+    }
+    Ok(view)
 }
 
 /// Writes `bytes` to `path` whole or not at all: a temporary file in the same folder, flushed
