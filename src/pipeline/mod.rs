@@ -97,6 +97,8 @@ pub fn check_with(
         });
     };
     check_sweep_covers(&design.design, &rules.rules)?;
+    let every = crate::dynamics::EnvelopeOptions::all_per_speed().per_speed;
+    let deck = deck.then_some(every.as_slice());
     let analysis = analyze_with_deck(&design.design, Some(&rules.rules), progress, deck)?;
     let mut outcome = rules::evaluate(&rules.rules, &design.design, &analysis);
     // A measured f1 is checked against the same requirements as the computed one.
@@ -204,15 +206,17 @@ pub fn analyze(
     rules: Option<&RuleSet>,
     progress: &dyn Progress,
 ) -> Result<Analysis, CheckError> {
-    analyze_with_deck(design, rules, progress, false)
+    analyze_with_deck(design, rules, progress, None)
 }
 
-/// [`analyze`], with the envelope along the deck when `deck` is set (or the rules need it).
+/// [`analyze`], with the envelope along the deck when `deck` is given (or the rules need it),
+/// keeping per speed the extremes over the deck of the quantities `deck` names (those a
+/// command prints per speed; none for one that prints the envelope alone).
 pub fn analyze_with_deck(
     design: &Design,
     rules: Option<&RuleSet>,
     progress: &dyn Progress,
-    deck: bool,
+    deck: Option<&[crate::dynamics::Quantity]>,
 ) -> Result<Analysis, CheckError> {
     let mut needs = match rules {
         Some(r) => rules::evaluate::analysis_needs(r, design)?,
@@ -221,10 +225,11 @@ pub fn analyze_with_deck(
     // Measured peaks are compared at their own speeds.
     needs.extra_speeds.extend(measured::measured_speeds(design));
     // The envelope along the deck, when the caller asks for it beyond the rules' needs, with
-    // every quantity per speed.
-    if deck {
+    // the caller's quantities per speed, every speed.
+    if let Some(quantities) = deck {
         needs.deck = true;
-        needs.deck_per_speed = None;
+        needs.deck_per_speed = Some(quantities.to_vec());
+        needs.deck_per_speed_tops = None;
     }
     analysis::analyze_with_progress(design, &needs, progress).map_err(|e| analysis_error(design, e))
 }

@@ -187,7 +187,8 @@ fn sweep_appends_the_per_speed_deck_columns_after_the_contract() {
 
     // The library's per-speed peaks for the same file, with the deck.
     let loaded = pipeline::load(&d, RulesSource::Skip, PathPolicy::DesignFolder).unwrap();
-    let a = pipeline::analyze_with_deck(&loaded.design.design, None, &(), true).unwrap();
+    let columns = guideway::format::deck::SWEEP_QUANTITIES;
+    let a = pipeline::analyze_with_deck(&loaded.design.design, None, &(), Some(&columns)).unwrap();
     let lib = a.deck.as_ref().expect("deck");
     assert_eq!(a.speeds.len(), 5);
     for (i, row) in rows.iter().enumerate() {
