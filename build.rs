@@ -2,13 +2,20 @@
 //! `git rev-parse HEAD`, with `-dirty` when tracked files differ from it, in the compile-time
 //! variable GUIDEWAY_BUILD_REVISION. Without git or a repository (a crate tarball) it is
 //! "unknown"; the build never fails for it. It reruns only when HEAD, the branch it points to
-//! or the index change, not on every build.
+//! or the index change, not on every build. Git is run without optional locks: a plain
+//! `git status` refreshes and rewrites the index it reads, and since the index is watched,
+//! that rewrite made the next `cargo` command rebuild guideway with no source change.
 
 use std::path::PathBuf;
 use std::process::Command;
 
 fn git(args: &[&str]) -> Option<String> {
-    let out = Command::new("git").args(args).output().ok()?;
+    let out = Command::new("git")
+        .arg("--no-optional-locks")
+        .args(args)
+        .env("GIT_OPTIONAL_LOCKS", "0")
+        .output()
+        .ok()?;
     if !out.status.success() {
         return None;
     }
