@@ -132,19 +132,22 @@ pub struct ReportArgs {
     /// Rule set: a shipped id or a path to a rules file. Overrides the design file's `rules:`.
     #[arg(long, value_name = "ID|PATH")]
     pub rules: Option<String>,
-    /// Folder for the outputs (created if missing); default: the current folder.
+    /// Write <design name>.html, .pdf and .json into this folder (created if missing), each
+    /// unless named with --html, --pdf or --json. With no output named at all, they go to the
+    /// current folder.
     #[arg(long, value_name = "DIR")]
     pub out_dir: Option<PathBuf>,
-    /// HTML file to write (default: <out-dir>/<design name>.html).
+    /// Write the HTML report to this file (its folder is created if missing). Only the files
+    /// named are written, plus those of --out-dir when it is given.
     #[arg(long, value_name = "FILE")]
     pub html: Option<PathBuf>,
-    /// PDF file to write (default: <out-dir>/<design name>.pdf).
+    /// Write the PDF report to this file (its folder is created if missing).
     #[arg(long, value_name = "FILE")]
     pub pdf: Option<PathBuf>,
-    /// JSON check result to write (default: <out-dir>/<design name>.json).
+    /// Write the JSON check result to this file (its folder is created if missing).
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
-    /// Also write the results tables as an Excel workbook (.xlsx), one sheet per table:
+    /// Write the results tables as an Excel workbook (.xlsx), one sheet per table:
     /// the checks, the maxima per train, the key speeds and every analysed speed.
     #[arg(long, value_name = "FILE")]
     pub xlsx: Option<PathBuf>,

@@ -15,16 +15,17 @@ pub fn rules_source(arg: Option<&str>) -> RulesSource<'_> {
 }
 
 /// Loads, analyses and evaluates one design, refusing before the analysis an output that
-/// names any file read.
+/// names any file read; the progress bar (on a terminal) is labelled `what`.
 pub fn check_design(
     path: &Path,
     rules_arg: Option<&str>,
     policy: PathPolicy,
     outputs: &[&Path],
+    what: &'static str,
 ) -> Result<Checked, CliError> {
     let loaded = pipeline::load(path, rules_source(rules_arg), policy)?;
     refuse_outputs(outputs, &loaded.files)?;
-    Ok(pipeline::check(loaded, &Bar::new())?)
+    Ok(pipeline::check(loaded, &Bar::new(what))?)
 }
 
 /// Refuses any output that names one of the files read (or another output).
@@ -51,7 +52,13 @@ pub fn run(a: &CheckArgs) -> Result<i32, CliError> {
     }
     super::refuse_overwrite(a.output.as_deref(), &inputs)?;
     let outputs: Vec<&Path> = a.output.as_deref().into_iter().collect();
-    let mut c = check_design(&a.file, a.rules.as_deref(), a.paths.policy(), &outputs)?;
+    let mut c = check_design(
+        &a.file,
+        a.rules.as_deref(),
+        a.paths.policy(),
+        &outputs,
+        "check",
+    )?;
     if let Some(b) = &a.baseline {
         let text = io::read_input(b, io::MAX_JSON_BYTES)?;
         let file = b.display().to_string();

@@ -82,7 +82,7 @@ fn outputs(a: &CompareArgs) -> Vec<&Path> {
 /// Analyses and evaluates one candidate.
 fn check_loaded(design: Loaded) -> Result<Checked, CliError> {
     // The envelope along the deck only where a check of the rule set reads it.
-    Ok(pipeline::check_with(design, &Bar::new(), false)?)
+    Ok(pipeline::check_with(design, &Bar::new("compare"), false)?)
 }
 
 fn candidates(a: &CompareArgs) -> Result<Vec<Candidate>, CliError> {

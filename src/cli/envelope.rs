@@ -15,7 +15,7 @@ pub fn run(a: &EnvelopeArgs) -> Result<i32, CliError> {
     super::check::refuse_outputs(&outputs, &d.files)?;
     let design = &d.design.design;
     let rules = d.rules.as_ref().map(|r| &r.rules);
-    let analysis = pipeline::analyze_with_deck(design, rules, &Bar::new(), true)?;
+    let analysis = pipeline::analyze_with_deck(design, rules, &Bar::new("envelope"), true)?;
     let Some(env) = analysis.deck.as_ref() else {
         return Err(CliError::Usage {
             message: format!("{}: no envelope along the deck was computed", design.file),

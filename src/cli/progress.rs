@@ -4,17 +4,22 @@ use guideway::analysis::Progress;
 
 /// A progress bar on standard error, shown only when it is a terminal and the analysis is
 /// long enough to be worth watching; nothing ever goes to standard output.
-pub struct Bar(Option<indicatif::ProgressBar>);
+/// The bar is labelled with what runs (`check`, `report`, `sweep`), so that a long wait says
+/// whose it is.
+pub struct Bar(Option<indicatif::ProgressBar>, &'static str);
 
 /// Fewest (speed, train) runs for which a bar is shown.
 const BAR_MIN_RUNS: usize = 200;
 
 impl Bar {
-    pub fn new() -> Self {
+    pub fn new(what: &'static str) -> Self {
         use std::io::IsTerminal;
-        Bar(std::io::stderr()
-            .is_terminal()
-            .then(indicatif::ProgressBar::hidden))
+        Bar(
+            std::io::stderr()
+                .is_terminal()
+                .then(indicatif::ProgressBar::hidden),
+            what,
+        )
     }
 }
 
@@ -34,10 +39,11 @@ impl Progress for Bar {
             b.set_length(total as u64);
             b.set_draw_target(indicatif::ProgressDrawTarget::stderr());
             if let Ok(style) = indicatif::ProgressStyle::with_template(
-                "{spinner} sweep {pos}/{len} speeds × trains [{bar:30}] {eta} left",
+                "{spinner} {msg}: {pos}/{len} speeds × trains [{bar:30}] {eta} left",
             ) {
                 b.set_style(style.progress_chars("=> "));
             }
+            b.set_message(self.1);
         }
     }
     fn tick(&self) {

@@ -16,31 +16,47 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "report".into());
+    // What was asked for is written: the files named with --html, --pdf, --json and --xlsx,
+    // and, for those of the three not named, the default files (`<name>.html`, `.pdf`,
+    // `.json`) in --out-dir, or in the current folder when no output is named at all.
+    let named = a.html.is_some() || a.pdf.is_some() || a.json.is_some() || a.xlsx.is_some();
+    let defaults = a.out_dir.is_some() || !named;
     let dir = a.out_dir.clone().unwrap_or_else(|| PathBuf::from("."));
-    let html_path = a
-        .html
-        .clone()
-        .unwrap_or_else(|| dir.join(format!("{stem}.html")));
-    let pdf_path = a
-        .pdf
-        .clone()
-        .unwrap_or_else(|| dir.join(format!("{stem}.pdf")));
-    let json_path = a
-        .json
-        .clone()
-        .unwrap_or_else(|| dir.join(format!("{stem}.json")));
-    let mut outputs: Vec<&std::path::Path> = vec![&html_path, &pdf_path, &json_path];
-    if let Some(x) = &a.xlsx {
-        outputs.push(x);
-    }
+    let default = |given: &Option<PathBuf>, ext: &str| {
+        given
+            .clone()
+            .or_else(|| defaults.then(|| dir.join(format!("{stem}.{ext}"))))
+    };
+    let html_path = default(&a.html, "html");
+    let pdf_path = default(&a.pdf, "pdf");
+    let json_path = default(&a.json, "json");
+    let outputs: Vec<&std::path::Path> = [&html_path, &pdf_path, &json_path, &a.xlsx]
+        .into_iter()
+        .filter_map(|p| p.as_deref())
+        .collect();
     // The template a --templates folder gives is an input like the design.
     if let Some(t) = &a.templates {
         super::refuse_outputs_over_inputs(&outputs, &[&t.join("report.html")])?;
     }
-    let c = check_design(&a.file, a.rules.as_deref(), a.paths.policy(), &outputs)?;
-    if let Some(d) = &a.out_dir {
-        std::fs::create_dir_all(d).map_err(|e| CliError::Write {
-            path: d.display().to_string(),
+    let c = check_design(
+        &a.file,
+        a.rules.as_deref(),
+        a.paths.policy(),
+        &outputs,
+        "report",
+    )?;
+    // Folders an output names are created as --out-dir's is, once the input is known to be
+    // valid (an invalid input writes nothing), so that a missing folder does not fail the
+    // run after the analysis.
+    for folder in a
+        .out_dir
+        .iter()
+        .map(PathBuf::as_path)
+        .chain(outputs.iter().filter_map(|p| p.parent()))
+        .filter(|f| !f.as_os_str().is_empty())
+    {
+        std::fs::create_dir_all(folder).map_err(|e| CliError::Write {
+            path: folder.display().to_string(),
             reason: e.to_string(),
         })?;
     }
@@ -85,7 +101,17 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
     {
         h.train = d.trains.get(*train).map(|t| t.load.name.clone());
     }
-    let rendered = report::render_both(&view, a.templates.as_deref());
+    // Only the formats asked for are rendered (the PDF takes seconds).
+    let rendered = match (&html_path, &pdf_path) {
+        (Some(_), Some(_)) => {
+            report::render_both(&view, a.templates.as_deref()).map(|(h, p)| (Some(h), Some(p)))
+        }
+        (Some(_), None) => {
+            report::render_html(&view, a.templates.as_deref()).map(|h| (Some(h), None))
+        }
+        (None, Some(_)) => report::render_pdf(&view).map(|p| (None, Some(p))),
+        (None, None) => Ok((None, None)),
+    };
     let (html, pdf) = rendered.map_err(|e| match e {
         report::ReportError::TemplateRead { .. } | report::ReportError::Html { .. } => {
             CliError::Usage {
@@ -98,7 +124,7 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
             reason: other.to_string(),
         },
     })?;
-    let json = c.document.to_json();
+    let json = json_path.as_ref().map(|_| c.document.to_json());
     let xlsx = match &a.xlsx {
         Some(p) => Some((
             p,
@@ -109,11 +135,16 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
         )),
         None => None,
     };
-    let mut files: Vec<(&std::path::Path, &[u8])> = vec![
-        (&html_path, html.as_bytes()),
-        (&pdf_path, pdf.as_slice()),
-        (&json_path, json.as_bytes()),
-    ];
+    let mut files: Vec<(&std::path::Path, &[u8])> = vec![];
+    if let (Some(p), Some(h)) = (&html_path, &html) {
+        files.push((p, h.as_bytes()));
+    }
+    if let (Some(p), Some(b)) = (&pdf_path, &pdf) {
+        files.push((p, b.as_slice()));
+    }
+    if let (Some(p), Some(j)) = (&json_path, &json) {
+        files.push((p, j.as_bytes()));
+    }
     if let Some((p, bytes)) = &xlsx {
         files.push((p, bytes.as_slice()));
     }

@@ -32,7 +32,7 @@ pub fn run(a: &SweepArgs) -> Result<i32, CliError> {
     let outputs: Vec<&std::path::Path> = a.output.as_deref().into_iter().collect();
     super::check::refuse_outputs(&outputs, &d.files)?;
     let design = &d.design.design;
-    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new(), true)?;
+    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new("sweep"), true)?;
     let text = match a.format {
         SweepFormat::Csv => format::csv::render(design, &analysis),
         SweepFormat::Json => {

@@ -430,3 +430,46 @@ fn source_revision_override_and_build_value() {
         "source revision {rev:?}"
     );
 }
+
+// Issue 29, item 12: `check` and `report` show a progress bar on standard error when it is a
+// terminal, labelled with the command, and never otherwise. The terminal is `script`'s
+// pseudo-terminal (util-linux); without it the terminal half is skipped with a note.
+#[test]
+fn check_shows_its_progress_on_a_terminal_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let design = dir.path().join("d.yaml");
+    // One force on one span over 601 speeds: a few seconds, and enough runs for a bar.
+    std::fs::write(
+        &design,
+        "bridge:\n  spans: [25 m]\n  mass: 18 t/m\n  f1: 2.09 Hz\ntrain:\n  forces:\n    - {offset: 0 m, load: 690 kN}\nspeeds:\n  design: 505 km/h\n  sweep: {from: 20 km/h, to: 620 km/h, step: 1 km/h}\nrules: shanghai-hsm\n",
+    )
+    .unwrap();
+    let d = design.to_str().unwrap();
+    let piped = guideway(&["check", d]);
+    let err = String::from_utf8_lossy(&piped.stderr);
+    assert!(!err.contains("speeds × trains"), "a bar on a pipe: {err}");
+    let has_script = std::process::Command::new("script")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_script {
+        eprintln!("note: no `script` command; the terminal half of this test is skipped");
+        return;
+    }
+    let typescript = dir.path().join("typescript");
+    let bin = env!("CARGO_BIN_EXE_guideway");
+    let status = std::process::Command::new("script")
+        .args(["-qfec", &format!("'{bin}' check '{d}' > /dev/null")])
+        .arg(&typescript)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(matches!(status.code(), Some(0 | 1)), "{status:?}");
+    let seen = String::from_utf8_lossy(&std::fs::read(&typescript).unwrap()).into_owned();
+    assert!(seen.contains("check: "), "no bar on the terminal: {seen}");
+    assert!(
+        seen.contains("speeds × trains"),
+        "no bar on the terminal: {seen}"
+    );
+}

@@ -222,3 +222,60 @@ fn document_control_rule_scope_and_informative_checks_in_html_and_pdf() {
         "fixture item two not checked"
     );
 }
+
+// Issue 29, items 9 and 10: an output in a folder that does not exist gets its folder, as
+// --out-dir's does (not exit 3 after the analysis), and only the files asked for are written:
+// `--html FILE` alone writes no PDF and no JSON beside it or in the working folder.
+#[test]
+fn report_writes_only_what_was_asked_and_creates_its_folders() {
+    let dir = tempfile::tempdir().unwrap();
+    let design = dir.path().join("d.yaml");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/simply-supported-25m.yaml"),
+        &design,
+    )
+    .unwrap();
+    let run = |args: &[&str]| {
+        let out = guideway_command()
+            .arg("report")
+            .arg("d.yaml")
+            .args(args)
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(
+            matches!(out.status.code(), Some(0 | 1)),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let files = |folder: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(folder)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    run(&["--html", "out/new/x.html"]);
+    let html = std::fs::read_to_string(dir.path().join("out/new/x.html")).unwrap();
+    assert!(html.contains("<html"), "an HTML report");
+    assert_eq!(files(&dir.path().join("out/new")), ["x.html"]);
+    assert_eq!(
+        files(dir.path()),
+        ["d.yaml", "out"],
+        "nothing beside the design"
+    );
+    run(&["--json", "j/r.json", "--pdf", "p/r.pdf"]);
+    assert!(
+        std::fs::read(dir.path().join("p/r.pdf"))
+            .unwrap()
+            .starts_with(b"%PDF")
+    );
+    assert_eq!(files(&dir.path().join("j")), ["r.json"]);
+    assert_eq!(files(dir.path()), ["d.yaml", "j", "out", "p"]);
+    // --out-dir asks for the three default files, except those named elsewhere.
+    run(&["--out-dir", "all", "--json", "extra.json"]);
+    assert_eq!(files(&dir.path().join("all")), ["d.html", "d.pdf"]);
+    assert!(dir.path().join("extra.json").exists());
+}
