@@ -224,9 +224,23 @@ fn init_writes_a_starter_file_that_checks_and_refuses_to_overwrite() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("design.yaml");
     let p = path.to_str().unwrap();
-    assert_eq!(guideway(&["init", p]).status.code(), Some(0));
+    let init = guideway(&["init", p]);
+    assert_eq!(init.status.code(), Some(0));
+    // Issue 29, item 8: the hint names the form a new user from a clone has.
+    let said = String::from_utf8_lossy(&init.stderr);
+    assert!(said.contains("`cargo run -- check "), "{said}");
+    assert!(said.contains("`guideway check "), "{said}");
+    // The starter passes its own check, and its first lines say what it is.
     let out = guideway(&["check", p, "--format", "json"]);
-    assert!(matches!(out.status.code(), Some(0 | 1)));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.lines().next().unwrap().contains("starter"), "{text}");
+    assert!(text.contains("passes its own check"), "{text}");
     let again = guideway(&["init", p]);
     assert_eq!(again.status.code(), Some(2));
 }
