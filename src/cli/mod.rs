@@ -19,6 +19,7 @@ pub mod trains;
 use clap::Parser;
 use guideway::dynamics::AnalysisError;
 use guideway::model::InputError;
+use guideway::model::error::FileKind;
 use guideway::pipeline::CheckError;
 
 /// Every check passes.
@@ -67,11 +68,19 @@ impl CliError {
     fn hint(&self) -> Option<String> {
         match self {
             CliError::Usage { hint, .. } => hint.clone(),
-            CliError::Input(InputError::Syntax { .. }) => Some(
-                "run `guideway schema` for the fields a design file takes; \
-                 rules files are described in rules/README.md"
-                    .into(),
-            ),
+            CliError::Input(InputError::Syntax { kind, .. }) => match kind {
+                FileKind::Design => Some(
+                    "run `guideway schema` for the fields a design file takes \
+                     (`cargo run -- schema` from a clone)"
+                        .into(),
+                ),
+                FileKind::Rules => Some(
+                    "rules files and every check kind are described in rules/README.md; \
+                     `guideway rules` lists the shipped rule sets"
+                        .into(),
+                ),
+                FileKind::Unknown => None,
+            },
             _ => None,
         }
     }

@@ -30,12 +30,25 @@ pub enum InputError {
         /// Field path reconstructed from the indentation of the lines above (may be empty).
         path: String,
         message: String,
+        /// What kind of file it is, for the hint that says where its fields are described.
+        kind: FileKind,
     },
     #[error("{}", render_fields(file, errors))]
     Invalid {
         file: String,
         errors: Vec<FieldError>,
     },
+}
+
+/// The kinds of input file whose fields are described in different places: a design (and
+/// its variants and trains files) in `guideway schema`, a rules file in `rules/README.md`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FileKind {
+    #[default]
+    Design,
+    Rules,
+    /// Not yet known as either (a file that is not UTF-8 text).
+    Unknown,
 }
 
 fn render_fields(file: &str, errors: &[FieldError]) -> String {
@@ -106,6 +119,29 @@ impl InputError {
                 key_path_at(text, line as usize)
             },
             message: strip_location_suffix(first),
+            kind: FileKind::Design,
+        }
+    }
+
+    /// The same error, said to be about a file of `kind`.
+    pub fn of_kind(self, kind: FileKind) -> Self {
+        match self {
+            InputError::Syntax {
+                file,
+                line,
+                column,
+                path,
+                message,
+                ..
+            } => InputError::Syntax {
+                file,
+                line,
+                column,
+                path,
+                message,
+                kind,
+            },
+            other => other,
         }
     }
 }

@@ -40,6 +40,18 @@ pub struct Design {
 }
 
 impl Design {
+    /// The first recorded (path, line, column) of the field `prefix` or of a field below it
+    /// (`bridge.modes` finds `bridge.modes.max_frequency`); `None` when it is not in the file.
+    pub fn location_of(&self, prefix: &str) -> Option<(&str, u64, u64)> {
+        self.locations
+            .iter()
+            .find(|(p, ..)| {
+                p.strip_prefix(prefix)
+                    .is_some_and(|rest| rest.is_empty() || rest.starts_with(['.', '[']))
+            })
+            .map(|(p, l, c)| (p.as_str(), *l, *c))
+    }
+
     /// A located error about one field of this design, for problems found after validation
     /// (for example a sweep that does not reach the speed a rule needs).
     pub fn field_error(&self, path: &str, message: String, expected: Option<String>) -> InputError {
@@ -154,16 +166,39 @@ pub struct Sweep {
 }
 
 impl Sweep {
-    /// The sweep speeds from `from` to `to` inclusive (m/s).
+    /// The sweep speeds from `from` to `to` inclusive (m/s): the grid `from + i step` up to
+    /// `to`, and `to` itself when it falls off the grid.
     pub fn speeds(&self) -> Vec<f64> {
-        let n = ((self.to - self.from) / self.step + 1e-9).floor() as usize;
+        let n = self.grid_steps() as usize;
         let mut v: Vec<f64> = (0..=n).map(|i| self.from + i as f64 * self.step).collect();
         if let Some(last) = v.last()
-            && (self.to - last) > 1e-9 * self.to.abs().max(1.0)
+            && self.end_off_grid(*last)
         {
             v.push(self.to);
         }
         v
+    }
+
+    /// How many speeds [`Self::speeds`] gives, counted the same way without building them
+    /// (so that a sweep of a billion speeds is refused, not allocated); saturates at
+    /// `usize::MAX`.
+    pub fn count(&self) -> usize {
+        let n = self.grid_steps();
+        if n.is_nan() || n >= 1e15 {
+            return usize::MAX;
+        }
+        let last = self.from + n * self.step;
+        n as usize + 1 + usize::from(self.end_off_grid(last))
+    }
+
+    /// Whole steps from `from` to `to` (a hair of round-off allowed), as a float.
+    fn grid_steps(&self) -> f64 {
+        ((self.to - self.from) / self.step + 1e-9).floor()
+    }
+
+    /// Whether `to` lies beyond the grid's `last` speed, and so is a speed of its own.
+    fn end_off_grid(&self, last: f64) -> bool {
+        (self.to - last) > 1e-9 * self.to.abs().max(1.0)
     }
 }
 

@@ -182,7 +182,20 @@ impl Reader {
             let path = self
                 .resolve(h)
                 .map_err(|why| design.field_error(&field, why, hint()))?;
-            let text = self.read_at_most(&path, MAX_RECORD_BYTES)?;
+            let text = self.read_at_most(&path, MAX_RECORD_BYTES).map_err(|e| {
+                let why = match e {
+                    InputError::Read { reason, .. } => reason,
+                    other => other.to_string(),
+                };
+                design.field_error(
+                    &field,
+                    format!(
+                        "cannot read measured history `{}`: {why}",
+                        crate::sanitize::excerpt(h, 100)
+                    ),
+                    hint(),
+                )
+            })?;
             let rec: Record =
                 crate::identify::parse_record(&text, &Default::default()).map_err(|e| {
                     design.field_error(

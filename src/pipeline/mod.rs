@@ -222,24 +222,118 @@ pub fn analyze_with_deck(
     needs.extra_speeds.extend(measured::measured_speeds(design));
     // The envelope along the deck, when the caller asks for it beyond the rules' needs.
     needs.deck |= deck;
-    analysis::analyze_with_progress(design, &needs, progress).map_err(|e| analysis_error(design, e))
+    analysis::analyze_with_progress(design, &needs, progress)
+        .map_err(|e| analysis_error(design, rules, e))
 }
 
 /// An engine error is guideway's own failure only where no input could cause it; the rest are
-/// designs that ask for what the engine refuses to do (too many time steps, too many modes, a
-/// load table too large), which are refusals naming the design file.
-fn analysis_error(design: &Design, e: AnalysisError) -> CheckError {
+/// designs that ask for what the engine refuses to do (too many time steps, too many finite
+/// elements, a load table too large). Those can only be judged once the modes and speeds are
+/// known, after validation, so they are input errors located at the design field that drives
+/// them, naming the other fields they follow from and, where it adds modes, the rule set's
+/// `analysis.mode_cutoff` with its line in the rules file.
+fn analysis_error(design: &Design, rules: Option<&RuleSet>, e: AnalysisError) -> CheckError {
     use AnalysisError as A;
-    match e {
+    let beam = if design.location_of("bridge.girders").is_some() {
+        "bridge.girders"
+    } else {
+        "bridge.spans"
+    };
+    let train = if design.location_of("trains").is_some() {
+        "trains"
+    } else {
+        "train"
+    };
+    let longest_train = design
+        .trains
+        .iter()
+        .map(|t| t.load.length())
+        .fold(0.0, f64::max);
+    // (the fields in order of how much they drive it: the first is where the error points;
+    // whether a rule set's mode cut-off counts; what would be accepted)
+    let (fields, cutoff, expected): (Vec<&str>, bool, &str) = match &e {
         A::EigenSolveFailed { .. }
         | A::ModesDoNotMatchBeam { .. }
         | A::InvalidElementCount { .. }
-        | A::EmptyDamping => CheckError::Analysis(e),
-        other => CheckError::Refused {
-            message: format!("{}: the analysis this design asks for is refused: {other}", design.file),
-            hint: Some(
-                "check f1 or EI, the spans and the train; a coarser sweep, fewer modes or a larger time step make the analysis smaller".into(),
-            ),
-        },
+        | A::EmptyDamping => return CheckError::Analysis(e),
+        A::LoadTableTooLarge { .. } if longest_train > design.bridge.row.length() => (
+            vec![train, beam, "bridge.modes"],
+            true,
+            "a shorter train or bridge, or fewer modes",
+        ),
+        A::LoadTableTooLarge { .. } => (
+            vec![beam, train, "bridge.modes"],
+            true,
+            "a shorter bridge or train, or fewer modes",
+        ),
+        A::InvalidModeSelection { .. } | A::TooFewModes { .. } => (
+            vec!["bridge.modes", beam],
+            true,
+            "fewer or shorter spans, or fewer modes",
+        ),
+        A::TooManySteps { .. } | A::RecordTooLong { .. } => (
+            vec![
+                "speeds.sweep.from",
+                "speeds.design",
+                "analysis.time_step",
+                "bridge.modes",
+                beam,
+                train,
+            ],
+            true,
+            "a higher slowest speed, a larger time step, fewer modes, or a shorter bridge or train",
+        ),
+        A::CrawlTooLarge { .. } => (
+            vec![train, beam, "bridge.evaluation_points"],
+            false,
+            "a shorter train or bridge, or fewer forces",
+        ),
+        _ => (
+            vec!["bridge", train],
+            false,
+            "check f1 or EI, the spans and the train",
+        ),
+    };
+    // The error points at the first of the fields the file gives (a default has no place).
+    let primary = fields
+        .iter()
+        .copied()
+        .find(|f| design.location_of(f).is_some())
+        .unwrap_or("bridge");
+    let (line, column) = design
+        .location_of(primary)
+        .map(|(_, l, c)| (l, c))
+        .unwrap_or((0, 0));
+    let mut from: Vec<String> = vec![format!("`{primary}`")];
+    from.extend(
+        fields
+            .iter()
+            .filter(|f| **f != primary)
+            .map(|f| match design.location_of(f) {
+                Some((_, l, c)) => format!("`{f}` (line {l}, column {c})"),
+                None => format!("`{f}` (its default)"),
+            }),
+    );
+    if cutoff && let Some((file, l, c)) = rules.and_then(|r| r.analysis.mode_cutoff_at.as_ref()) {
+        from.push(format!(
+            "the rule set's `analysis.mode_cutoff` ({file}:{l}:{c})"
+        ));
     }
+    CheckError::Input(InputError::Invalid {
+        file: design.file.clone(),
+        errors: vec![crate::model::FieldError {
+            path: primary.to_string(),
+            line,
+            column,
+            message: format!("the analysis is refused: {e}; it follows from {}", {
+                let last = from.pop().unwrap_or_default();
+                if from.is_empty() {
+                    last
+                } else {
+                    format!("{} and {last}", from.join(", "))
+                }
+            }),
+            expected: Some(expected.to_string()),
+        }],
+    })
 }

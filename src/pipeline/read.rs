@@ -114,6 +114,7 @@ fn decode(file: &str, mut bytes: Vec<u8>) -> Result<String, InputError> {
                 "the file is not valid UTF-8 text (byte 0x{:02X} at byte offset {at})",
                 e.as_bytes()[at]
             ),
+            kind: crate::model::error::FileKind::Unknown,
         }
     })
 }

@@ -84,6 +84,10 @@ pub struct RuleSet {
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct RuleNeeds {
     pub mode_cutoff: Option<ModeCutoff>,
+    /// (rules file, line, column) of `analysis.mode_cutoff`, for a refusal it causes after
+    /// validation (a mesh or a load table too large for the design).
+    #[serde(skip)]
+    pub mode_cutoff_at: Option<(String, u64, u64)>,
     pub resonance_refinement: Option<ResonanceRefinement>,
 }
 
@@ -262,8 +266,9 @@ impl CheckKind {
 
 /// Parses and validates a rules file; `file` names it in messages.
 pub fn parse_rules(file: &str, text: &str) -> Result<RuleSet, InputError> {
-    let raw: RawRuleSet =
-        serde_saphyr::from_str(text).map_err(|e| InputError::from_yaml(file, text, &e))?;
+    let raw: RawRuleSet = serde_saphyr::from_str(text).map_err(|e| {
+        InputError::from_yaml(file, text, &e).of_kind(crate::model::error::FileKind::Rules)
+    })?;
     let mut errors = Errors::default();
     let mut checks = vec![];
     for (i, c) in raw.checks.value.iter().enumerate() {
@@ -294,7 +299,7 @@ pub fn parse_rules(file: &str, text: &str) -> Result<RuleSet, InputError> {
     }
     text_checks(&mut errors, &raw);
     let analysis = match &raw.analysis {
-        Some(n) => needs(&mut errors, &n.value),
+        Some(n) => needs(&mut errors, file, &n.value),
         None => RuleNeeds::default(),
     };
     if !errors.is_empty() {
@@ -380,7 +385,7 @@ fn text_checks(errors: &mut Errors, raw: &RawRuleSet) {
 /// Most harmonics j a resonance refinement may ask for.
 pub const MAX_HARMONICS: usize = 10;
 
-fn needs(errors: &mut Errors, n: &RawNeeds) -> RuleNeeds {
+fn needs(errors: &mut Errors, file: &str, n: &RawNeeds) -> RuleNeeds {
     let mut out = RuleNeeds::default();
     if let Some(c) = &n.mode_cutoff {
         let r = match &c.value {
@@ -395,14 +400,28 @@ fn needs(errors: &mut Errors, n: &RawNeeds) -> RuleNeeds {
             },
             Scalar::Number(x) => Err(format!("must be finite and > 0 Hz (got {x})")),
         };
+        // The same range as a frequency in a design file: no analysis resolves modes beyond.
+        let range = crate::model::validate::plausible_range(Dimension::Frequency, "");
+        let r = match (r, range) {
+            (Ok(ModeCutoff::Frequency { hz }), Some(range)) if !range.contains(hz) => Err(format!(
+                "{} is outside the range guideway analyses ({}, bounds included)",
+                crate::sanitize::excerpt(&c.value.to_string(), 40),
+                range.range
+            )),
+            (r, _) => r,
+        };
         match r {
-            Ok(m) => out.mode_cutoff = Some(m),
+            Ok(m) => {
+                out.mode_cutoff = Some(m);
+                out.mode_cutoff_at =
+                    Some((file.to_string(), c.referenced.line(), c.referenced.column()));
+            }
             Err(m) => errors.push(
                 "analysis.mode_cutoff",
                 &c.referenced,
                 m,
                 Some(
-                    "`en-1991-2` (max of 30 Hz, 1.5 f1 and f3) or a frequency such as 30 Hz".into(),
+                    "`en-1991-2` (max of 30 Hz, 1.5 f1 and f3) or a frequency up to 1000 Hz, such as 30 Hz".into(),
                 ),
             ),
         }

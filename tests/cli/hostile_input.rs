@@ -1094,3 +1094,182 @@ fn a_huge_template_is_refused() {
     assert!(r.stderr.contains("larger than 8 MiB"), "{}", r.stderr);
     assert!(!dir.join("a.html").exists() && !dir.join("a.pdf").exists());
 }
+
+// Issue 29: the seven cases of the hostile-input campaign that were not handled as promised,
+// one row each: refused at validation where the value can be judged there, located at the
+// right file and field; and refusals that can only be judged after validation (the size of
+// the load table, the finite-element mesh) located at the design field they follow from,
+// naming the others and the rules file's line of a mode cut-off that causes them.
+#[test]
+fn issue_29_each_refusal_is_located_at_its_file_and_field() {
+    let d = folder();
+    let dir = d.path();
+    let shanghai = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("rules/shanghai-hsm.yaml"),
+    )
+    .unwrap();
+    let with_cutoff = |cutoff: &str| {
+        shanghai.replacen(
+            "checks:",
+            &format!("analysis:\n  mode_cutoff: {cutoff}\nchecks:"),
+            1,
+        )
+    };
+    let cutoff_line = with_cutoff("x")
+        .lines()
+        .position(|l| l.contains("mode_cutoff"))
+        .unwrap()
+        + 1;
+    write(dir, "r-huge-cutoff.yaml", &with_cutoff("1e9"));
+    write(dir, "r-cutoff.yaml", &with_cutoff("1000 Hz"));
+    write(
+        dir,
+        "r-broken.yaml",
+        &shanghai.replace("checks:", "checks:\n  - nonsense: 1"),
+    );
+    let spans = |n: usize| format!("  spans: [{}]", vec!["25 m"; n].join(", "));
+    let two_forces = "{offset: 0 m, load: 690 kN}\n    - {offset: 1e7 m, load: 690 kN}";
+    let cutoff_place = format!("r-cutoff.yaml:{cutoff_line}:");
+    let huge_cutoff_place = format!("r-huge-cutoff.yaml:{cutoff_line}:");
+    // (design text, the place and field path, what the message says, what it must not say)
+    let cases: Vec<(String, &str, &str, &str, &str)> = vec![
+        // 1. A speed above the limit; the hint reads as a sentence (1500 km/h itself passes,
+        // below).
+        (
+            design_with(&[("to: 620 km/h", "to: 1500.5 km/h")]),
+            "d.yaml:14:",
+            "speeds.sweep.to",
+            "expected: a value up to 1500 km/h",
+            "a value from up to",
+        ),
+        // 2. 20 001 speeds: 20 000 on the grid and the end off it.
+        (
+            design_with(&[(
+                "{from: 300 km/h, to: 620 km/h, step: 20 km/h}",
+                "{from: 1000 km/h, to: 1499.999 km/h, step: 0.025 km/h}",
+            )]),
+            "d.yaml:14:",
+            "speeds.sweep.step",
+            "gives 20001 speeds, more than the 20000 allowed",
+            "",
+        ),
+        // 3. A force 10 000 km behind the head.
+        (
+            design_with(&[("{offset: 0 m, load: 690 kN}", two_forces)]),
+            "d.yaml:12:",
+            "train.forces[1].offset",
+            "outside the range guideway analyses (up to 10 km",
+            "the analysis is refused",
+        ),
+        // 4. A rules file's mode cut-off of 1e9 Hz: the rules file is named, not the design.
+        (
+            design_with(&[("rules: shanghai-hsm", "rules: r-huge-cutoff.yaml")]),
+            &huge_cutoff_place,
+            "analysis.mode_cutoff",
+            "up to 1000 Hz",
+            "d.yaml",
+        ),
+        // 5. 1000 spans: the spans are named, not f1.
+        (
+            design_with(&[("  spans: [25 m]", &spans(1000))]),
+            "d.yaml:4:",
+            "bridge.spans",
+            "1000 spans are more than the 500",
+            "bridge.f1",
+        ),
+        // 6. A missing measured history: the design's line and field.
+        (
+            design_with_history("missing.csv"),
+            "d.yaml:18:",
+            "measurements.peaks[0].history",
+            "cannot read measured history `missing.csv`",
+            "",
+        ),
+        // 7. A rules file that does not parse: the hint is about rules files.
+        (
+            design_with(&[("rules: shanghai-hsm", "rules: r-broken.yaml")]),
+            "r-broken.yaml:12:",
+            "nonsense",
+            "hint: rules files and every check kind are described in rules/README.md",
+            "guideway schema",
+        ),
+        // After validation: 400 spans whose mesh is too large with EI given (with f1 given,
+        // validation finds it while deriving EI, and names the spans).
+        (
+            design_with(&[
+                ("  spans: [25 m]", &spans(400)),
+                ("  f1: 2.09 Hz", "  ei: 3e10 N*m^2"),
+            ]),
+            "d.yaml:4:",
+            "bridge.spans",
+            "finite elements, more than 2000",
+            "",
+        ),
+        (
+            design_with(&[("  spans: [25 m]", &spans(400))]),
+            "d.yaml:4:",
+            "bridge.spans",
+            "400 spans of 10000 m in all with the default modes",
+            "bridge.f1",
+        ),
+        // ... a rule set's mode cut-off that makes the mesh too large: its line is named.
+        (
+            design_with(&[
+                ("  spans: [25 m]", &spans(20)),
+                ("  f1: 2.09 Hz", "  ei: 3e10 N*m^2"),
+                ("rules: shanghai-hsm", "rules: r-cutoff.yaml"),
+            ]),
+            "d.yaml:4:",
+            "bridge.spans",
+            &cutoff_place,
+            "",
+        ),
+        // ... and a load table too large: a 10 km train with 200 modes.
+        (
+            design_with(&[
+                (
+                    "{offset: 0 m, load: 690 kN}",
+                    two_forces.replace("1e7 m", "10 km").as_str(),
+                ),
+                ("  damping: 2 %", "  damping: 2 %\n  modes: 200"),
+            ]),
+            "d.yaml:10:",
+            "train",
+            "the modal load table needs",
+            "",
+        ),
+    ];
+    for (text, place, field, says, never) in &cases {
+        write(dir, "d.yaml", text);
+        let r = assert_located(dir, &["check", "d.yaml"], place, field);
+        assert!(
+            r.stderr.contains(says),
+            "{place} {field}: no `{says}` in {}",
+            r.stderr
+        );
+        if !never.is_empty() {
+            assert!(
+                !r.stderr.contains(never),
+                "{place} {field}: says `{never}`: {}",
+                r.stderr
+            );
+        }
+    }
+    // The load table's refusal names what it follows from, with their places.
+    let r = run_in(dir, &["check", "d.yaml"]);
+    assert!(
+        r.stderr.contains(
+            "it follows from `train`, `bridge.spans` (line 4, column 11) and `bridge.modes` (line 8"
+        ),
+        "{}",
+        r.stderr
+    );
+    // 1500 km/h, the bound itself, is accepted.
+    write(
+        dir,
+        "d.yaml",
+        &design_with(&[("to: 620 km/h", "to: 1500 km/h")]),
+    );
+    let r = run_in(dir, &["check", "d.yaml"]);
+    assert!(r.code == 0 || r.code == 1, "{}", r.stderr);
+}

@@ -19,6 +19,8 @@ struct BeamRead {
     f1: Option<f64>,
     f1_path: String,
     f1_at: serde_saphyr::Location,
+    spans_path: String,
+    spans_at: serde_saphyr::Location,
 }
 
 /// A field that may be absent, with the path it is read from.
@@ -291,6 +293,22 @@ impl Validator<'_> {
             );
             return None;
         }
+        if fields.spans.value.len() > MAX_SPANS {
+            self.errors.push(
+                sp.clone(),
+                &fields.spans.referenced,
+                format!(
+                    "{} spans are more than the {MAX_SPANS} one beam may have",
+                    fields.spans.value.len()
+                ),
+                Some(format!(
+                    "at most {MAX_SPANS} spans (each span takes at least {} of the {} finite elements of a beam); a row of separate girders is `bridge.girders`",
+                    dynamics::modes::MIN_ELEMENTS_PER_SPAN,
+                    dynamics::modes::MAX_ELEMENTS
+                )),
+            );
+            return None;
+        }
         let mut spans = vec![];
         let mut ok = true;
         for (i, s) in fields.spans.value.iter().enumerate() {
@@ -387,6 +405,8 @@ impl Validator<'_> {
                 .as_ref()
                 .map(|(f, _)| f.referenced)
                 .unwrap_or(serde_saphyr::Location::UNKNOWN),
+            spans_path: sp.clone(),
+            spans_at: fields.spans.referenced,
         })
     }
 
@@ -399,14 +419,41 @@ impl Validator<'_> {
     ) -> Option<(dynamics::Beam, f64, Option<f64>)> {
         let mut beam = read.beam;
         if let Some(f1) = read.f1 {
-            if let Err(e) = scale_to_f1(&mut beam, f1, modes) {
-                self.errors.push(
-                    read.f1_path.clone(),
-                    &read.f1_at,
-                    format!("cannot derive EI from f1: {e}"),
-                    None,
-                );
-                return None;
+            match scale_to_f1(&mut beam, f1, modes) {
+                Ok(()) => {}
+                // The mesh that resolves the modes asked for is too large: the spans and the
+                // mode selection cause it, not f1.
+                Err(dynamics::AnalysisError::InvalidModeSelection { reason }) => {
+                    let given = self
+                        .locations
+                        .iter()
+                        .find(|(p, ..)| p.starts_with("bridge.modes"))
+                        .map(|(p, ..)| p.clone());
+                    self.errors.push(
+                        read.spans_path.clone(),
+                        &read.spans_at,
+                        format!(
+                            "{} spans of {} m in all with {}: {reason}",
+                            beam.spans.len(),
+                            format_sig(beam.length(), 6),
+                            match &given {
+                                Some(p) => format!("the modes of `{p}`"),
+                                None => "the default modes (up to 30 Hz, at least 3)".into(),
+                            }
+                        ),
+                        Some("fewer or shorter spans, or fewer modes (`bridge.modes`)".into()),
+                    );
+                    return None;
+                }
+                Err(e) => {
+                    self.errors.push(
+                        read.f1_path.clone(),
+                        &read.f1_at,
+                        format!("cannot derive EI from f1: {e}"),
+                        None,
+                    );
+                    return None;
+                }
             }
             let p = read.f1_path.strip_suffix(".f1").unwrap_or("bridge");
             self.record(

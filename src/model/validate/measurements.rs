@@ -74,7 +74,15 @@ impl Validator<'_> {
                     deflection,
                     acceleration,
                     source: p.source.as_ref().map(|s| s.value.clone()),
-                    history: p.history.as_ref().map(|s| s.value.clone()),
+                    history: p.history.as_ref().map(|s| {
+                        // Where the file is named, for errors found when it is read.
+                        self.locations.push((
+                            format!("{path}.history"),
+                            s.referenced.line(),
+                            s.referenced.column(),
+                        ));
+                        s.value.clone()
+                    }),
                 });
             }
         }

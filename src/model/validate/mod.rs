@@ -18,6 +18,13 @@ mod trains;
 /// Most speeds a sweep may have. A finer sweep would run for hours without telling the
 /// engineer anything a 0.1 km/h step does not.
 pub const MAX_SWEEP_SPEEDS: usize = 20_000;
+/// Most spans of one beam (or girder): the finite-element beam has at least
+/// [`dynamics::modes::MIN_ELEMENTS_PER_SPAN`] elements a span and at most
+/// [`dynamics::modes::MAX_ELEMENTS`] in all.
+pub const MAX_SPANS: usize = dynamics::modes::MAX_ELEMENTS / dynamics::modes::MIN_ELEMENTS_PER_SPAN;
+/// Longest train, m: far beyond any real one, and short enough that the modal load table
+/// over the train and the bridge stays within its limit for the usual mode counts.
+pub const MAX_TRAIN_LENGTH: f64 = 10_000.0;
 /// Most evaluation points: each one multiplies the work of every speed and train.
 pub const MAX_EVALUATION_POINTS: usize = 100;
 /// Smallest time step a user may force, s.
@@ -82,24 +89,61 @@ struct Validator<'a> {
     table_6_4: Option<(Structure, f64)>,
 }
 
+/// The range a positive quantity must lie in (see [`plausible_range`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plausible {
+    /// Smallest accepted value, SI (0: any positive value).
+    pub low: f64,
+    /// Largest accepted value, SI.
+    pub high: f64,
+    /// The range as a phrase that follows "a value": `up to 1500 km/h`.
+    pub range: &'static str,
+    /// What the value is, when the range is its own: `a span`.
+    pub what: &'static str,
+}
+
+impl Plausible {
+    /// Whether `x` (SI) lies inside the range, bounds included. The bounds are parsed from
+    /// the same text the message shows (`1500 km/h`) by the same conversion as the input, so
+    /// a value written as the bound in the bound's unit is the bound to the last bit; in
+    /// another unit, a value within round-off (1e-12) of a bound is that bound.
+    pub fn contains(&self, x: f64) -> bool {
+        const ROUND_OFF: f64 = 1e-12;
+        x >= self.low * (1.0 - ROUND_OFF) && x <= self.high * (1.0 + ROUND_OFF)
+    }
+}
+
 /// The range a positive quantity must lie in, SI, with its description: far beyond any real
 /// guideway, and bounded so that no analysis is asked for counts that cannot be run (a span of
 /// 1000 km, a load of 1e308 kN). Refused at validation with the field's place, not after.
-pub fn plausible_range(d: Dimension, path: &str) -> Option<(f64, f64, &'static str)> {
+/// Every range here is a row of the README's limits table.
+pub fn plausible_range(d: Dimension, path: &str) -> Option<Plausible> {
+    let bound = |text: &str| units::parse_quantity(text, d).unwrap_or(f64::NAN);
+    let up_to = |high: &str, range: &'static str| Plausible {
+        low: 0.0,
+        high: bound(high),
+        range,
+        what: "a value",
+    };
     Some(match d {
         Dimension::Length
             if path.starts_with("bridge.spans")
                 || (path.starts_with("bridge.girders") && path.contains(".spans")) =>
         {
-            (0.5, 1_000.0, "0.5 m to 1000 m for a span")
+            Plausible {
+                low: bound("0.5 m"),
+                high: bound("1000 m"),
+                range: "from 0.5 m to 1000 m",
+                what: "a span",
+            }
         }
-        Dimension::Length => (0.0, 10_000.0, "up to 10 km"),
-        Dimension::Force => (0.0, 1e8, "up to 100 000 kN"),
-        Dimension::Mass => (0.0, 1e7, "up to 10 000 t"),
-        Dimension::MassPerLength => (0.0, 1e6, "up to 1000 t/m"),
-        Dimension::BendingStiffness => (0.0, 1e16, "up to 1e16 N*m^2"),
-        Dimension::Speed => (0.0, 1_500.0 / 3.6, "up to 1500 km/h"),
-        Dimension::Frequency => (0.0, 1_000.0, "up to 1000 Hz"),
+        Dimension::Length => up_to("10 km", "up to 10 km"),
+        Dimension::Force => up_to("100000 kN", "up to 100 000 kN"),
+        Dimension::Mass => up_to("10000 t", "up to 10 000 t"),
+        Dimension::MassPerLength => up_to("1000 t/m", "up to 1000 t/m"),
+        Dimension::BendingStiffness => up_to("1e16 N*m^2", "up to 1e16 N*m^2"),
+        Dimension::Speed => up_to("1500 km/h", "up to 1500 km/h"),
+        Dimension::Frequency => up_to("1000 Hz", "up to 1000 Hz"),
         _ => return None,
     })
 }
@@ -146,25 +190,32 @@ impl Validator<'_> {
         }
     }
 
+    /// `x`, read from `s`, if it lies inside its plausible range ([`plausible_range`]); else
+    /// an error at its location.
+    fn plausible(&mut self, s: &S<Scalar>, path: &str, d: Dimension, x: f64) -> Option<f64> {
+        if let Some(r) = plausible_range(d, path)
+            && !r.contains(x)
+        {
+            self.errors.push(
+                path,
+                &s.referenced,
+                format!(
+                    "{} is outside the range guideway analyses ({}, bounds included)",
+                    crate::sanitize::excerpt(&s.value.to_string(), 40),
+                    r.range
+                ),
+                Some(format!("{} {}", r.what, r.range)),
+            );
+            return None;
+        }
+        Some(x)
+    }
+
     /// A quantity that must be > 0 and inside its plausible range ([`plausible_range`]).
     fn positive(&mut self, s: &S<Scalar>, path: &str, d: Dimension) -> Option<f64> {
         let x = self.quantity(s, path, d)?;
         if x > 0.0 {
-            if let Some((lo, hi, range)) = plausible_range(d, path)
-                && !(lo..=hi).contains(&x)
-            {
-                self.errors.push(
-                    path,
-                    &s.referenced,
-                    format!(
-                        "{} is outside the range guideway analyses ({range})",
-                        crate::sanitize::excerpt(&s.value.to_string(), 40)
-                    ),
-                    Some(format!("a value from {range}")),
-                );
-                return None;
-            }
-            Some(x)
+            self.plausible(s, path, d, x)
         } else {
             self.errors.push(
                 path,
@@ -201,6 +252,8 @@ impl Validator<'_> {
             }
             _ => None,
         };
+        self.locations
+            .push((path.to_string(), s.referenced.line(), s.referenced.column()));
         if ok.is_none() {
             self.errors.push(
                 path,
@@ -383,18 +436,24 @@ impl Validator<'_> {
                                 Some("from <= to".into()),
                             );
                             None
-                        } else if (to - from) / step > MAX_SWEEP_SPEEDS as f64 {
+                        } else if (Sweep { from, to, step }).count() > MAX_SWEEP_SPEEDS {
+                            // Counted as the analysis makes them: the grid and an end that
+                            // falls off it, so 20 000 is the limit however the end falls.
+                            let count = Sweep { from, to, step }.count();
                             self.errors.push(
                                 "speeds.sweep.step",
                                 &sw.value.step.referenced,
                                 format!(
-                                    "a step of {} km/h gives {:.0} speeds, more than the {MAX_SWEEP_SPEEDS} allowed (it would run for hours)",
+                                    "a step of {} km/h gives {} speeds, more than the {MAX_SWEEP_SPEEDS} allowed (it would run for hours)",
                                     format_sig(units::ms_to_kmh(step), 4),
-                                    (to - from) / step + 1.0
+                                    if count == usize::MAX { "billions of".to_string() } else { count.to_string() },
                                 ),
                                 Some(format!(
-                                    "a step of at least {} km/h for this range",
-                                    format_sig(units::ms_to_kmh((to - from) / MAX_SWEEP_SPEEDS as f64), 3)
+                                    "a step of at least {} km/h for this range (at most {MAX_SWEEP_SPEEDS} speeds, both ends included)",
+                                    units::format_limit(
+                                        units::ms_to_kmh((to - from) / (MAX_SWEEP_SPEEDS - 1) as f64),
+                                        true
+                                    )
                                 )),
                             );
                             None
@@ -486,5 +545,105 @@ fn shown(s: &Scalar, si: f64, d: Dimension) -> String {
     match s {
         Scalar::Text(t) => t.trim().to_string(),
         Scalar::Number(_) => format!("{} {}", format_sig(si, 6), d.base_unit()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A one-span design with the given `speeds:` sweep line.
+    fn with_sweep(sweep: &str) -> Result<Design, InputError> {
+        parse_design(
+            "d.yaml",
+            &format!(
+                "bridge:\n  spans: [25 m]\n  mass: 18 t/m\n  f1: 2.09 Hz\ntrain:\n  forces:\n    - {{offset: 0 m, load: 690 kN}}\nspeeds:\n  design: 505 km/h\n  sweep: {sweep}\n"
+            ),
+        )
+    }
+
+    // Issue 29, item 2: the limit counts the speeds the analysis runs, the grid and an end
+    // that falls off it, so 20 000 is accepted and 20 001 refused however the end falls.
+    #[test]
+    fn a_sweep_of_20000_speeds_is_accepted_and_20001_refused_however_the_end_falls() {
+        let cases = [
+            // (sweep, speeds it gives)
+            (
+                "{from: 100 km/h, to: 1099.95 km/h, step: 0.05 km/h}",
+                20_000,
+            ), // end on the grid
+            ("{from: 100 km/h, to: 1100 km/h, step: 0.05 km/h}", 20_001),
+            (
+                "{from: 1000 km/h, to: 1499.9625 km/h, step: 0.025 km/h}",
+                20_000,
+            ), // end off it
+            (
+                "{from: 1000 km/h, to: 1499.999 km/h, step: 0.025 km/h}",
+                20_001,
+            ),
+        ];
+        for (sweep, n) in cases {
+            match with_sweep(sweep) {
+                Ok(d) => {
+                    assert_eq!(n, MAX_SWEEP_SPEEDS, "{sweep} was accepted");
+                    assert_eq!(d.sweep.count(), n, "{sweep}");
+                    assert_eq!(d.sweep.speeds().len(), n, "{sweep}");
+                }
+                Err(e) => {
+                    assert!(n > MAX_SWEEP_SPEEDS, "{sweep}: {e}");
+                    let s = e.to_string();
+                    assert!(s.starts_with("d.yaml:10:"), "{s}");
+                    assert!(s.contains("speeds.sweep.step"), "{s}");
+                    assert!(s.contains(&format!("gives {n} speeds")), "{s}");
+                }
+            }
+        }
+    }
+
+    // Issue 29, item 1: a bound is inclusive in the unit the user wrote (1500 km/h converts
+    // to 416.6666666666667 m/s, above 1500 / 3.6), and the hint reads as a sentence.
+    #[test]
+    fn every_bound_is_inclusive_in_its_own_unit() {
+        let d = with_sweep("{from: 1000 km/h, to: 1500 km/h, step: 5 km/h}").unwrap();
+        assert_eq!(d.sweep.to, units::kmh_to_ms(1500.0));
+        let e = with_sweep("{from: 1000 km/h, to: 1500.001 km/h, step: 5 km/h}")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("speeds.sweep.to"), "{e}");
+        assert!(e.contains("expected: a value up to 1500 km/h"), "{e}");
+        for (d, path, low, high) in [
+            (Dimension::Length, "bridge.spans[0]", "500 mm", "1 km"),
+            (
+                Dimension::Length,
+                "train.forces[1].offset",
+                "0 m",
+                "10000 m",
+            ),
+            (Dimension::Force, "train.car_load", "1 N", "100 MN"),
+            (Dimension::Mass, "train.car_mass", "1 kg", "10000 t"),
+            (
+                Dimension::MassPerLength,
+                "bridge.mass",
+                "1 kg/m",
+                "1000 t/m",
+            ),
+            (
+                Dimension::BendingStiffness,
+                "bridge.ei",
+                "1 N*m^2",
+                "1e7 GN*m^2",
+            ),
+            (Dimension::Speed, "speeds.design", "1 m/s", "1500 km/h"),
+            (Dimension::Frequency, "bridge.f1", "0.1 Hz", "1000 Hz"),
+        ] {
+            let r = plausible_range(d, path).unwrap();
+            for bound in [low, high] {
+                let x = units::parse_quantity(bound, d).unwrap();
+                assert!(r.contains(x), "{path}: {bound}");
+            }
+            let above = units::parse_quantity(high, d).unwrap() * (1.0 + 1e-9);
+            assert!(!r.contains(above), "{path}: above {high}");
+            assert!(r.range.starts_with("up to ") || r.range.starts_with("from "));
+        }
     }
 }

@@ -10,6 +10,17 @@ impl Validator<'_> {
         trains: Option<&S<ScalarOrList<S<ScalarOr<RawTrain>>>>>,
         bridge: &S<RawBridge>,
     ) -> Option<Vec<TrainSpec>> {
+        // Where the trains are given, for refusals found after validation that the train's
+        // length causes (a load table too large).
+        for (name, at) in [
+            ("train", train.map(|t| t.referenced)),
+            ("trains", trains.map(|t| t.referenced)),
+        ] {
+            if let Some(at) = at {
+                self.locations
+                    .push((name.to_string(), at.line(), at.column()));
+            }
+        }
         match (train, trains) {
             (Some(_), Some(t)) => {
                 self.errors.push(
@@ -256,6 +267,21 @@ impl Validator<'_> {
                 let p = format!("{path}.forces[{i}]");
                 let off = self.quantity(&f.value.offset, &format!("{p}.offset"), Dimension::Length);
                 let load = self.positive(&f.value.load, &format!("{p}.load"), Dimension::Force);
+                let off = off.and_then(|o| {
+                    if o < 0.0 {
+                        Some(o)
+                    } else {
+                        self.plausible(
+                            &f.value.offset,
+                            &format!("{p}.offset"),
+                            Dimension::Length,
+                            o,
+                        )
+                    }
+                });
+                if off.is_none() {
+                    continue;
+                }
                 if let Some(o) = off
                     && o < 0.0
                 {
@@ -377,6 +403,25 @@ impl Validator<'_> {
             },
         };
         let (cars, car_length, car_load, per_car) = (cars?, car_length?, car_load?, per_car?);
+        if cars as f64 * car_length > MAX_TRAIN_LENGTH * (1.0 + 1e-12)
+            && let Some(c) = &m.car_length
+        {
+            self.errors.push(
+                format!("{path}.car_length"),
+                &c.referenced,
+                format!(
+                    "{cars} cars of {} m make a train {} km long, longer than the {} km guideway analyses",
+                    format_sig(car_length, 6),
+                    format_sig(cars as f64 * car_length / 1e3, 4),
+                    format_sig(MAX_TRAIN_LENGTH / 1e3, 3)
+                ),
+                Some(format!(
+                    "a train up to {} km long (cars × car_length)",
+                    format_sig(MAX_TRAIN_LENGTH / 1e3, 3)
+                )),
+            );
+            return None;
+        }
         let (load, description, mut lengths) = match per_car {
             Some(n) => (
                 dynamics::LoadTrain::cars(&name, cars, car_length, car_load, n),
