@@ -16,7 +16,7 @@ pub fn run(a: &EnvelopeArgs) -> Result<i32, CliError> {
     let design = &d.design.design;
     let rules = d.rules.as_ref().map(|r| &r.rules);
     // The envelope alone: nothing per speed.
-    let analysis = pipeline::analyze_with_deck(design, rules, &Bar::new(), Some(&[]))?;
+    let analysis = pipeline::analyze_with_deck(design, rules, &Bar::new("envelope"), Some(&[]))?;
     let Some(env) = analysis.deck.as_ref() else {
         return Err(CliError::Usage {
             message: format!("{}: no envelope along the deck was computed", design.file),

@@ -34,7 +34,7 @@ pub fn run(a: &SweepArgs) -> Result<i32, CliError> {
     let design = &d.design.design;
     // The per-speed deck columns: their quantities at every speed.
     let columns = guideway::format::deck::SWEEP_QUANTITIES;
-    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new(), Some(&columns))?;
+    let analysis = pipeline::analyze_with_deck(design, None, &Bar::new("sweep"), Some(&columns))?;
     let text = match a.format {
         SweepFormat::Csv => format::csv::render(design, &analysis),
         SweepFormat::Json => {
