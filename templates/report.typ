@@ -155,11 +155,11 @@
     r.value_text,
     r.limit_text,
     r.unit,
-    [#bar(r) #h(2pt) #r.utilization_text],
+    if r.at("informative", default: false) [—] else [#bar(r) #h(2pt) #r.utilization_text],
     status-text(r.status),
   )).flatten(),
 )
-#text(7.5pt, fill: muted)[Utilization is value / limit, or limit / value for a minimum; above 1.00 the check fails. INFO: an informative check, reported with its value and limit but neither a pass nor a fail, and not counted in the verdict.]
+#text(7.5pt, fill: muted)[Utilization is value / limit, or limit / value for a minimum; above 1.00 the check fails. INFO: an informative check, its value printed beside the reference it is read against (no inequality, no utilization), neither a pass nor a fail, and not counted in the verdict.]
 
 // ---------------------------------------------------------------- working of each check
 // One block per check: every step with its formula, the numbers substituted and the result.

@@ -93,7 +93,7 @@ pub fn run(a: &CheckArgs) -> Result<i32, CliError> {
 }
 
 pub fn exit_for(doc: &CheckDocument) -> i32 {
-    if doc.status == "pass" {
+    if doc.status == rules::Status::Pass {
         EXIT_PASS
     } else {
         EXIT_FAIL

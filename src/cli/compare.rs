@@ -190,7 +190,7 @@ pub fn run(a: &CompareArgs) -> Result<i32, CliError> {
     if a.output.is_none() {
         emit(None, &text)?;
     }
-    Ok(if doc.status == "pass" {
+    Ok(if doc.status == guideway::rules::Status::Pass {
         EXIT_PASS
     } else {
         EXIT_FAIL
@@ -280,7 +280,7 @@ fn study(a: &CompareArgs) -> Result<i32, CliError> {
                 .collect(),
             worst_utilization: worst,
             governing_check: governing,
-            status: doc.status.clone(),
+            status: doc.status,
         });
     }
     let Some(rules_info) = rules_info else {

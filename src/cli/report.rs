@@ -123,7 +123,7 @@ pub fn run(a: &ReportArgs) -> Result<i32, CliError> {
     super::diagnostic(&format!(
         "{}: {} — wrote {}",
         c.document.design.project,
-        c.document.status.to_uppercase(),
+        c.document.status.label(),
         written.join(", ")
     ));
     Ok(check::exit_for(&c.document))

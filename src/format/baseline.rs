@@ -71,8 +71,8 @@ pub fn compare(
                 old_utilization: o.map(|o| o.utilization),
                 new_utilization: c.utilization,
                 delta_utilization: du,
-                old_status: o.map(|o| o.status.clone()),
-                new_status: c.status.clone(),
+                old_status: o.map(|o| o.status),
+                new_status: c.status,
                 worse: du.is_some_and(|d| d > tolerance + 1e-12),
             }
         })

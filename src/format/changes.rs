@@ -2,6 +2,7 @@
 //! so that the check document can carry it ([`super::document`]) and [`super::baseline`] can
 //! compute it from the document without the two depending on each other.
 
+use crate::rules::Status;
 use serde::{Deserialize, Serialize};
 
 /// The change of one check against the baseline.
@@ -18,8 +19,8 @@ pub struct CheckChange {
     pub old_utilization: Option<f64>,
     pub new_utilization: f64,
     pub delta_utilization: Option<f64>,
-    pub old_status: Option<String>,
-    pub new_status: String,
+    pub old_status: Option<Status>,
+    pub new_status: Status,
     /// The utilization rose by more than the tolerance.
     pub worse: bool,
 }

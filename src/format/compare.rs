@@ -6,13 +6,15 @@ use super::cells::cell;
 use super::document::{AnalysisInfo, CheckDocument, CheckOut, DerivedOut, RulesInfo};
 use crate::analysis::Analysis;
 use crate::model::Design;
-use crate::rules::Kind;
+use crate::rules::{Kind, Status};
 use crate::units::{format_sig, ms_to_kmh};
 use crate::variants::Change;
 use serde::{Deserialize, Serialize};
 
-/// Version of the comparison and study layouts; bumped only when a key changes meaning.
-pub const COMPARE_VERSION: u32 = 1;
+/// Version of the comparison and study layouts; bumped only when a key changes meaning. 2: an
+/// informative check's `status` in `designs[].checks` is `"info"` (it was `"pass"`), as in
+/// the check document.
+pub const COMPARE_VERSION: u32 = 2;
 
 /// `guideway compare --format json`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -22,7 +24,7 @@ pub struct CompareDocument {
     pub kind: String,
     pub guideway_version: String,
     /// "pass" when every design passes, else "fail".
-    pub status: String,
+    pub status: Status,
     /// The `--rules` every design was checked against, or null: each design's own `rules:`.
     pub rules_override: Option<String>,
     /// Ranked by worst utilization, best (lowest) first; ties keep the command-line order.
@@ -42,7 +44,7 @@ pub struct DesignOut {
     pub changes: Vec<Change>,
     pub project: String,
     /// "pass" or "fail".
-    pub status: String,
+    pub status: Status,
     /// Largest utilization over the checks (a NaN utilization, nothing measured, counts as
     /// failing and ranks last; it is written as null).
     pub worst_utilization: f64,
@@ -162,7 +164,7 @@ impl DesignOut {
             file: doc.design.file.clone(),
             changes,
             project: doc.design.project.clone(),
-            status: doc.status.clone(),
+            status: doc.status,
             worst_utilization: worst,
             governing_check: governing,
             spans_m: doc.design.spans_m.clone(),
@@ -185,12 +187,12 @@ impl CompareDocument {
         for (i, d) in designs.iter_mut().enumerate() {
             d.rank = i + 1;
         }
-        let pass = designs.iter().all(|d| d.status == "pass");
+        let status = Status::verdict(designs.iter().map(|d| d.status));
         CompareDocument {
             document_version: COMPARE_VERSION,
             kind: "compare".into(),
             guideway_version: env!("CARGO_PKG_VERSION").into(),
-            status: if pass { "pass" } else { "fail" }.into(),
+            status,
             rules_override,
             designs,
         }
@@ -304,10 +306,9 @@ impl CompareDocument {
                         format!(
                             "{}{}",
                             crate::units::format_utilization(c.utilization),
-                            match CheckDocument::label(c) {
-                                "INFO" => " INFO",
-                                "FAIL" => " FAIL",
-                                _ => "",
+                            match c.status {
+                                Status::Pass => String::new(),
+                                other => format!(" {}", other.label()),
                             }
                         )
                     })
@@ -321,7 +322,7 @@ impl CompareDocument {
                 d.governing_check
             )
         });
-        row("verdict", &|d| d.status.to_uppercase());
+        row("verdict", &|d| d.status.label().to_string());
         (header, rows)
     }
 }
@@ -355,10 +356,14 @@ pub fn render_text(doc: &CompareDocument) -> String {
         s.push_str(line.join("  ").trim_end());
         s.push('\n');
     }
-    let fails = doc.designs.iter().filter(|d| d.status != "pass").count();
+    let fails = doc
+        .designs
+        .iter()
+        .filter(|d| d.status == Status::Fail)
+        .count();
     s.push_str(&format!(
         "\nverdict: {} ({} of {} designs pass)\n",
-        doc.status.to_uppercase(),
+        doc.status.label(),
         doc.designs.len() - fails,
         doc.designs.len()
     ));
@@ -368,7 +373,7 @@ pub fn render_text(doc: &CompareDocument) -> String {
 /// Markdown table for a pull-request comment or a CI job summary.
 pub fn render_markdown(doc: &CompareDocument) -> String {
     let (header, rows) = doc.rows();
-    let mark = if doc.status == "pass" {
+    let mark = if doc.status == Status::Pass {
         "✅ PASS"
     } else {
         "❌ FAIL"
@@ -429,7 +434,7 @@ pub struct StudyRow {
     pub utilizations: Vec<f64>,
     pub worst_utilization: f64,
     pub governing_check: String,
-    pub status: String,
+    pub status: Status,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -533,7 +538,7 @@ impl StudyDocument {
             line.extend(r.utilizations.iter().map(|u| format!("{u:.3}")));
             line.push(format!("{:.3}", r.worst_utilization));
             line.push(r.governing_check.clone());
-            line.push(r.status.to_uppercase());
+            line.push(r.status.label().to_string());
             all.push(line);
         }
         let mut widths = vec![0usize; all[0].len()];

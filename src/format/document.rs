@@ -28,8 +28,9 @@ pub fn source_revision() -> String {
     }
 }
 
-/// Version of the document's layout; bumped only when a key changes meaning.
-pub const DOCUMENT_VERSION: u32 = 1;
+/// Version of the document's layout; bumped only when a key changes meaning. 2: an
+/// informative check's `status` is `"info"` (it was `"pass"`).
+pub const DOCUMENT_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CheckDocument {
@@ -38,8 +39,8 @@ pub struct CheckDocument {
     /// The exact source revision guideway was built from (see [`source_revision`]).
     #[serde(default)]
     pub source_revision: String,
-    /// "pass" or "fail".
-    pub status: String,
+    /// "pass" or "fail" (informative checks neither pass nor fail a design).
+    pub status: Status,
     pub design: DesignInfo,
     pub rules: RulesInfo,
     pub derived: DerivedOut,
@@ -126,8 +127,8 @@ pub struct CheckOut {
     pub utilization: f64,
     /// "max" (value <= limit) or "min" (value >= limit).
     pub sense: String,
-    /// "pass" or "fail".
-    pub status: String,
+    /// "pass", "fail" or, for an informative check, "info".
+    pub status: Status,
     pub governing: Governing,
     /// An informative check: reported, never failing the design.
     #[serde(default)]
@@ -171,13 +172,6 @@ pub struct AnalysisInfo {
     pub deck: Option<serde_json::Value>,
 }
 
-fn status_str(s: Status) -> String {
-    match s {
-        Status::Pass => "pass".into(),
-        Status::Fail => "fail".into(),
-    }
-}
-
 /// Provenance of the inputs, for the document.
 pub struct Sources<'a> {
     pub design_file: &'a str,
@@ -200,7 +194,7 @@ impl CheckDocument {
             document_version: DOCUMENT_VERSION,
             guideway_version: env!("CARGO_PKG_VERSION").into(),
             source_revision: source_revision(),
-            status: status_str(outcome.status),
+            status: outcome.status,
             design: DesignInfo {
                 file: sources.design_file.into(),
                 sha256: sources.design_sha256.into(),
@@ -250,7 +244,7 @@ impl CheckDocument {
                     unit: f.unit.clone(),
                     utilization: f.utilization,
                     sense: f.sense.into(),
-                    status: status_str(f.status),
+                    status: f.status,
                     governing: Governing {
                         speed_kmh: f.governing.speed_kmh.map(crate::units::tidy),
                         ..f.governing.clone()
@@ -306,26 +300,23 @@ impl CheckDocument {
             .max_by(|a, b| a.utilization.total_cmp(&b.utilization))
     }
 
-    /// How a check reads in text, Markdown, JUnit and the reports: "INFO" for an informative
-    /// check (whatever its JSON `status`), else "PASS" or "FAIL".
+    /// How a check reads in text, Markdown, JUnit and the reports: "PASS", "FAIL" or "INFO".
     pub fn label(c: &CheckOut) -> &'static str {
-        if c.informative {
-            "INFO"
-        } else if c.status == "pass" {
-            "PASS"
-        } else {
-            "FAIL"
-        }
+        c.status.label()
     }
 
     /// (checks that count, of them passing, informative checks): informative checks never
     /// count towards "n of n checks pass".
     pub fn counts(&self) -> (usize, usize, usize) {
-        let info = self.checks.iter().filter(|c| c.informative).count();
+        let info = self
+            .checks
+            .iter()
+            .filter(|c| c.status == Status::Info)
+            .count();
         let passed = self
             .checks
             .iter()
-            .filter(|c| !c.informative && c.status == "pass")
+            .filter(|c| c.status == Status::Pass)
             .count();
         (self.checks.len() - info, passed, info)
     }

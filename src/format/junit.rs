@@ -2,19 +2,20 @@
 //! reporting. An informative check is a skipped case marked INFO, so it never counts as a pass.
 
 use super::CheckDocument;
+use crate::rules::Status;
 use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 
 pub fn render(doc: &CheckDocument) -> String {
     let mut report = Report::new("guideway");
     let mut suite = TestSuite::new(format!("{} ({})", doc.design.project, doc.rules.id));
     for c in &doc.checks {
-        let status = if c.informative {
+        let status = if c.status == Status::Info {
             // Reported, never a pass: a skipped case is not counted among the passes.
             let mut st = TestCaseStatus::skipped();
             st.set_message(format!("{}: INFO, informative check ({})", c.id, c.detail));
             st.set_type("informative");
             st
-        } else if c.status == "pass" {
+        } else if c.status == Status::Pass {
             TestCaseStatus::success()
         } else {
             let mut st = TestCaseStatus::non_success(NonSuccessKind::Failure);

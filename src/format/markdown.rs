@@ -1,13 +1,14 @@
 //! Markdown check summary, fit for a pull-request comment or a CI job summary.
 
 use super::CheckDocument;
+use crate::rules::Status;
 use crate::units::format_sig;
 
 pub use super::cells::cell;
 
 pub fn render(doc: &CheckDocument) -> String {
     let d = &doc.derived;
-    let mark = if doc.status == "pass" {
+    let mark = if doc.status == Status::Pass {
         "✅ PASS"
     } else {
         "❌ FAIL"
@@ -27,7 +28,15 @@ pub fn render(doc: &CheckDocument) -> String {
     s.push_str("| Check | Title | Value | Limit | Utilization | Status | Governing |\n");
     s.push_str("|---|---|---:|---:|---:|---|---|\n");
     for c in &doc.checks {
-        let op = if c.sense == "min" { "≥ " } else { "≤ " };
+        // An informative check: the reference beside the value, no inequality, no utilization.
+        let info = c.status == Status::Info;
+        let op = if info {
+            "reference "
+        } else if c.sense == "min" {
+            "≥ "
+        } else {
+            "≤ "
+        };
         s.push_str(&format!(
             "| `{}` | {} | {} | {}{} | {} | {} | {} |\n",
             cell(&c.id),
@@ -35,10 +44,14 @@ pub fn render(doc: &CheckDocument) -> String {
             super::cells::value_with_unit(c.value, &c.unit),
             op,
             super::cells::limit_with_unit(c.limit, &c.unit, c.sense == "min"),
-            super::cells::utilization_text(c.utilization),
-            match CheckDocument::label(c) {
-                "FAIL" => "**FAIL**",
-                other => other,
+            if info {
+                "—".to_string()
+            } else {
+                super::cells::utilization_text(c.utilization)
+            },
+            match c.status {
+                Status::Fail => "**FAIL**",
+                other => other.label(),
             },
             cell(&c.governing.describe())
         ));
@@ -60,7 +73,7 @@ pub fn render(doc: &CheckDocument) -> String {
         let list: Vec<String> = r.not_checked.iter().map(|x| cell(x)).collect();
         s.push_str(&format!(" Not checked: {}.\n", list.join("; ")));
     }
-    if doc.checks.iter().any(|c| c.informative) {
+    if doc.checks.iter().any(|c| c.status == Status::Info) {
         s.push_str("\nINFO: an informative check, neither a pass nor a fail and not counted.\n");
     }
     s

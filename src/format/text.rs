@@ -1,9 +1,11 @@
-//! Plain-text check output: one line per check (INFO for an informative check), then the
+//! Plain-text check output: one line per check (INFO for an informative check, its value
+//! beside its reference with no comparison sign), then the
 //! verdict, which counts only the checks that can fail. Values, limits and utilizations in
 //! the one format of the reports (`cells`).
 
 use super::CheckDocument;
 use super::cells::{limit_with_unit, printable, utilization_text, value_with_unit};
+use crate::rules::Status;
 use crate::units::format_sig;
 
 pub fn render(doc: &CheckDocument) -> String {
@@ -32,17 +34,26 @@ pub fn render(doc: &CheckDocument) -> String {
         .max()
         .unwrap_or(5);
     for c in &doc.checks {
-        let op = if c.sense == "min" { ">=" } else { "<=" };
         let pad = title_w - c.title.chars().count();
+        let value = value_with_unit(c.value, &c.unit);
+        let limit = limit_with_unit(c.limit, &c.unit, c.sense == "min");
+        // An informative check states where the design lies: its value beside the reference,
+        // no inequality and no utilization that could read as a margin.
+        let against = if c.status == Status::Info {
+            format!("{value}, reference {limit}")
+        } else {
+            let op = if c.sense == "min" { ">=" } else { "<=" };
+            format!(
+                "{value} {op} {limit}  utilization {:>5}",
+                utilization_text(c.utilization)
+            )
+        };
         s.push_str(&format!(
-            "{:<code_w$}  {}{}  {} {op} {}  utilization {:>5}  {}  [{}]\n",
+            "{:<code_w$}  {}{}  {against}  {}  [{}]\n",
             c.id,
             printable(&c.title),
             " ".repeat(pad),
-            value_with_unit(c.value, &c.unit),
-            limit_with_unit(c.limit, &c.unit, c.sense == "min"),
-            utilization_text(c.utilization),
-            CheckDocument::label(c),
+            c.status.label(),
             c.governing.describe()
         ));
     }
@@ -59,7 +70,7 @@ pub fn render(doc: &CheckDocument) -> String {
     }
     s.push_str(&format!(
         "\nverdict: {} ({passed} of {counted} checks pass{}{})\n",
-        doc.status.to_uppercase(),
+        doc.status.label(),
         if info > 0 {
             format!("; {info} informative, not counted")
         } else {

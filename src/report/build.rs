@@ -77,13 +77,17 @@ fn check_row(f: &Finding) -> CheckRow {
         .collect();
     // The verdict and utilization are the rule evaluation's, not a re-computation from rounded
     // numbers (a count against a limit of 0 has no value / limit).
-    row.status = f.status.label().to_string();
+    row.status = f.status;
     row.utilization = f.utilization;
     row.utilization_text = fmt_utilization(f.utilization);
-    // An informative check always "passes" in the evaluation; the report says what it is.
-    if f.informative {
-        row.status = "INFO".to_string();
-        row.informative = true;
+    row.informative = f.status == Status::Info;
+    // An informative check states where the design lies: its reference beside the value, with
+    // no comparison sign (and the templates draw no utilization bar for it).
+    if row.informative {
+        row.limit_text = format!(
+            "reference {}",
+            crate::units::format_limit(f.limit, f.sense == "min")
+        );
     }
     row
 }
@@ -892,7 +896,7 @@ pub fn build(
             rules_id: rules.id.clone(),
             rules_title: rules.title.clone(),
             rules_version: rules.version.clone(),
-            status: status.label().into(),
+            status,
             date: p.date.into(),
             guideway_version: env!("CARGO_PKG_VERSION").into(),
             source_revision: crate::format::document::source_revision(),

@@ -172,7 +172,7 @@ impl CompareView {
                 rank: d.rank,
                 name: d.name.clone(),
                 project: d.project.clone(),
-                status: d.status.to_uppercase(),
+                status: d.status.label().to_string(),
                 worst_text: fmt_utilization(d.worst_utilization),
                 governing_check: d.governing_check.clone(),
                 curves: curves
@@ -183,8 +183,12 @@ impl CompareView {
             })
             .collect();
         CompareView {
-            status: doc.status.to_uppercase(),
-            n_pass: doc.designs.iter().filter(|d| d.status == "pass").count(),
+            status: doc.status.label().to_string(),
+            n_pass: doc
+                .designs
+                .iter()
+                .filter(|d| d.status == crate::rules::Status::Pass)
+                .count(),
             rules_text: match &doc.rules_override {
                 Some(r) => format!("{r}, for every design"),
                 None => "each design's own rule set".into(),

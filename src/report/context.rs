@@ -3,6 +3,7 @@
 //! captions (the DAF figure's lead, the time history's with its DAF, the mode shapes' sign
 //! convention) and their additions. Display shaping only.
 
+use crate::rules::Status;
 use serde::Serialize;
 
 use super::view::{CheckRow, MeasuredMark, ReportView, TrainCurves, fmt_fixed};
@@ -16,7 +17,8 @@ pub(super) struct Row<'a> {
     pub bar: f64,
     /// Bar width in percent of the cell, 0 to 100.
     pub bar_pct: String,
-    /// True when the utilization exceeds 1.
+    /// True when the utilization exceeds 1 (never for an informative check, which has no
+    /// limit to exceed).
     pub over: bool,
 }
 
@@ -203,7 +205,8 @@ pub(super) fn rows(view: &ReportView) -> Vec<Row<'_>> {
                 row,
                 bar: u,
                 bar_pct: format!("{:.1}", 100.0 * u),
-                over: row.utilization > 1.0 || row.utilization.is_nan(),
+                over: row.status != Status::Info
+                    && (row.utilization > 1.0 || row.utilization.is_nan()),
             }
         })
         .collect()
@@ -223,12 +226,12 @@ pub(super) fn counts(view: &ReportView) -> Counts {
     let n_info = view
         .checks
         .iter()
-        .filter(|c| c.informative || c.status == "INFO")
+        .filter(|c| c.status == Status::Info)
         .count();
     let n_pass = view
         .checks
         .iter()
-        .filter(|c| !c.informative && c.status == "PASS")
+        .filter(|c| c.status == Status::Pass)
         .count();
     let n_counted = view.checks.len() - n_info;
     Counts {

@@ -84,7 +84,7 @@ pub fn render(
         view,
         rows: rows(view),
         figures: plots,
-        passed: view.cover.status == "PASS",
+        passed: view.cover.status == crate::rules::Status::Pass,
         resonance_range: range_text(view),
         counts: context::counts(view),
         captions: captions(view),
@@ -104,7 +104,7 @@ pub fn render(
 pub fn print_page(view: &ReportView) -> String {
     let c = &view.cover;
     let left = css_string(&format!("{} · guideway report", c.project));
-    let right = css_string(&format!("{} · {}", c.status, c.date));
+    let right = css_string(&format!("{} · {}", c.status.label(), c.date));
     format!(
         "@page {{ @top-left {{ content: {left}; font-size: 8pt; color: #5b6475; }} @top-right {{ content: {right}; font-size: 8pt; color: #5b6475; }} @bottom-right {{ content: \"Page \" counter(page) \" of \" counter(pages); font-size: 8pt; color: #5b6475; }} }}"
     )

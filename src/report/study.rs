@@ -80,7 +80,7 @@ impl StudyView {
                 cells: r.utilizations.iter().map(|u| fmt_utilization(*u)).collect(),
                 worst_text: fmt_utilization(r.worst_utilization),
                 governing_check: r.governing_check.clone(),
-                status: r.status.to_uppercase(),
+                status: r.status.label().to_string(),
             })
             .collect();
         let governs: Vec<String> = doc

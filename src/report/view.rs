@@ -12,7 +12,27 @@
 //! The view serializes to JSON and back, so tests can render a stored view of a real run
 //! (`tests/fixtures/report/`).
 
+use crate::rules::Status;
 use serde::{Deserialize, Serialize};
+
+/// A [`Status`] in the view as the reports print it, "PASS", "FAIL" or "INFO": the strings
+/// the templates (ours and a user's) compare with.
+mod label {
+    use super::Status;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(s: &Status, ser: S) -> Result<S::Ok, S::Error> {
+        ser.serialize_str(s.label())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(de: D) -> Result<Status, D::Error> {
+        let text = String::deserialize(de)?;
+        [Status::Pass, Status::Fail, Status::Info]
+            .into_iter()
+            .find(|s| s.label() == text)
+            .ok_or_else(|| serde::de::Error::custom(format!("unknown status `{text}`")))
+    }
+}
 
 /// Everything one report shows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -393,7 +413,8 @@ pub struct Cover {
     /// Rule set version.
     pub rules_version: String,
     /// Overall verdict: "PASS" or "FAIL".
-    pub status: String,
+    #[serde(with = "label")]
+    pub status: Status,
     /// Report date, YYYY-MM-DD (see `report::report_date`).
     pub date: String,
     /// guideway version that made the report.
@@ -447,7 +468,8 @@ pub struct CheckRow {
     /// Utilization as displayed, e.g. "0.93".
     pub utilization_text: String,
     /// "PASS", "FAIL" or, for an informative check, "INFO" (never counted as a pass).
-    pub status: String,
+    #[serde(with = "label")]
+    pub status: Status,
     /// An informative check: reported with its value and limit, never a pass or a fail.
     #[serde(default)]
     pub informative: bool,
@@ -961,7 +983,11 @@ impl CheckRow {
             unit: unit.to_string(),
             utilization,
             utilization_text: fmt_utilization(utilization),
-            status: if utilization <= 1.0 { "PASS" } else { "FAIL" }.to_string(),
+            status: if utilization <= 1.0 {
+                Status::Pass
+            } else {
+                Status::Fail
+            },
             informative: false,
             governing: governing.to_string(),
             working: vec![],
@@ -1010,9 +1036,9 @@ mod tests {
         // 6.1722 Hz, a minimum: rounded up, so the printed limit is not less strict.
         assert_eq!(row.limit_text, "≥ 6.173");
         assert!((row.utilization - req / 6.77).abs() < 1e-12);
-        assert_eq!(row.status, "PASS");
+        assert_eq!(row.status, Status::Pass);
         let fail = CheckRow::new("D", "t", "c", 1.3, 1.2, false, "", "g");
-        assert_eq!(fail.status, "FAIL");
+        assert_eq!(fail.status, Status::Fail);
         assert_eq!(fail.utilization_text, "1.08");
     }
 }

@@ -141,7 +141,7 @@ pub fn render(view: &ReportView) -> Result<Vec<u8>, ReportError> {
                 Cell::Number(c.limit),
                 Cell::Text(if c.unit.is_empty() { "-" } else { &c.unit }),
                 Cell::Number(c.utilization),
-                Cell::Text(&c.status),
+                Cell::Text(c.status.label()),
                 Cell::Text(&c.governing),
             ]
         })

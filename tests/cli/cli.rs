@@ -317,8 +317,10 @@ fn check_documented(format: &str, revision: Option<&str>) -> std::process::Outpu
 }
 
 /// An informative check (EN 1991-2:2003 Figure 6.10, informative by default) prints INFO, not
-/// PASS, in text, Markdown and JUnit, and is not counted in "n of n checks pass"; the JSON keeps
-/// `status: pass` with `informative: true`, and the exit code is that of the other checks.
+/// PASS, in text, Markdown and JUnit, and is not counted in "n of n checks pass"; the JSON gives
+/// it `status: info` with `informative: true`, and the exit code is that of the other checks.
+/// Issue 24 (item 4): it states no inequality, so its value stands beside the reference with no
+/// comparison sign and no utilization (EN-PHI printed "3.086 <= 1, 3.09").
 #[test]
 fn informative_checks_print_info_and_are_not_counted() {
     let text = check_documented("text", None);
@@ -329,6 +331,10 @@ fn informative_checks_print_info_and_are_not_counted() {
         line.contains("  INFO  ") && !line.contains("PASS"),
         "{line}"
     );
+    assert!(line.contains(", reference "), "{line}");
+    for sign in ["<=", ">=", "utilization"] {
+        assert!(!line.contains(sign), "{line}");
+    }
     assert!(
         text.contains("verdict: PASS (1 of 1 checks pass; 1 informative, not counted;"),
         "{text}"
@@ -336,6 +342,8 @@ fn informative_checks_print_info_and_are_not_counted() {
     let md = String::from_utf8(check_documented("markdown", None).stdout).unwrap();
     let row = md.lines().find(|l| l.starts_with("| `FX-FIG`")).unwrap();
     assert!(row.contains("| INFO |") && !row.contains("PASS"), "{row}");
+    assert!(row.contains("| reference "), "{row}");
+    assert!(!row.contains('≤') && !row.contains('≥'), "{row}");
     let junit = String::from_utf8(check_documented("junit", None).stdout).unwrap();
     assert!(
         junit.contains("tests=\"2\" skipped=\"1\" failures=\"0\""),
@@ -352,8 +360,13 @@ fn informative_checks_print_info_and_are_not_counted() {
         .iter()
         .find(|c| c["id"] == "FX-FIG")
         .unwrap();
-    assert_eq!(fig["status"], "pass");
+    assert_eq!(fig["status"], "info");
     assert_eq!(fig["informative"], true);
+    assert_eq!(
+        json["status"], "pass",
+        "an informative check neither passes nor fails"
+    );
+    assert_eq!(json["document_version"], 2);
 }
 
 /// The rule set's title, version, source, note and not-checked list are printed under the

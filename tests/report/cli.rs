@@ -197,6 +197,10 @@ fn document_control_rule_scope_and_informative_checks_in_html_and_pdf() {
     let row = &row[..row.find("</tr>").unwrap()];
     assert!(row.contains(">INFO</td>"), "{row}");
     assert!(!row.contains("PASS"), "{row}");
+    // Issue 24 (item 4): the reference beside the value, no comparison sign, no bar.
+    assert!(row.contains(">reference "), "{row}");
+    assert!(!row.contains('≤') && !row.contains('≥'), "{row}");
+    assert!(!row.contains("class=\"util"), "{row}");
     let at = text
         .find("FX-FIG First natural frequency against the limits")
         .unwrap();
@@ -205,14 +209,20 @@ fn document_control_rule_scope_and_informative_checks_in_html_and_pdf() {
         pdf_row.contains("INFO") && !pdf_row.contains("PASS"),
         "{pdf_row}"
     );
-    // The JSON keeps its status semantics and adds the new keys.
+    let pdf_row = &pdf_row[..pdf_row.find("INFO").unwrap()];
+    assert!(pdf_row.contains("reference "), "{pdf_row}");
+    assert!(
+        !pdf_row.contains('≤') && !pdf_row.contains('≥'),
+        "{pdf_row}"
+    );
+    // An informative check's status is "info" (document_version 2).
     let fig = json["checks"]
         .as_array()
         .unwrap()
         .iter()
         .find(|c| c["id"] == "FX-FIG")
         .unwrap();
-    assert_eq!(fig["status"], "pass");
+    assert_eq!(fig["status"], "info");
     assert_eq!(fig["informative"], true);
     assert_eq!(json["document"]["number"], "GW-CALC-0042");
     assert_eq!(json["document"]["checked"]["name"], "Checking Person");

@@ -51,6 +51,6 @@ pub fn passing_view() -> ReportView {
         "",
         &c.governing,
     );
-    v.cover.status = "PASS".to_string();
+    v.cover.status = guideway::rules::Status::Pass;
     v
 }

@@ -173,12 +173,12 @@ fn code_damping_without_a_bridge_type_is_a_located_error() {
 // --- first_frequency_limits --------------------------------------------------------------
 
 /// L = 20 m: lower 80 / 20 = 4 Hz; upper 94.76 × 20^-0.748 = 94.76 × e^(−0.748 × 2.995732)
-/// = 94.76 × 0.106373 = 10.0799 Hz. f1 = 5 Hz is within: passes, informative, and the lower
+/// = 94.76 × 0.106373 = 10.0799 Hz. f1 = 5 Hz is within: informative (INFO), and the lower
 /// bound governs (4 / 5 = 0.8 against 5 / 10.08 = 0.50).
 #[test]
 fn figure_6_10_within_limits_passes() {
     let f = run(&Deck::default(), "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.informative);
     assert_close(f.limit, 4.0, 1e-12, 0.0);
     assert_close(f.utilization, 0.8, 1e-9, 0.0);
@@ -192,7 +192,7 @@ fn figure_6_10_within_limits_passes() {
     assert!(!f.informative);
 }
 
-/// f1 = 3.5 Hz < 4 Hz: outside. Informative: still passes, the detail says a dynamic
+/// f1 = 3.5 Hz < 4 Hz: outside. Informative: status INFO, the detail says a dynamic
 /// analysis is required; `required: true`: fails with utilization 4 / 3.5 = 1.142857.
 /// f1 = 11 Hz > 10.0799 Hz with `required: true`: fails against the upper limit.
 #[test]
@@ -202,7 +202,11 @@ fn figure_6_10_outside_limits_fails_only_when_required() {
         ..Deck::default()
     };
     let f = run(&low, "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(
+        f.status,
+        Status::Info,
+        "informative: neither a pass nor a fail"
+    );
     assert!(
         f.detail.contains("dynamic analysis is required"),
         "{}",
@@ -228,8 +232,8 @@ fn figure_6_10_outside_limits_fails_only_when_required() {
 }
 
 /// L = 30 m: lower 23.58 × 30^-0.592 = 23.58 × e^(−0.592 × 3.401197) = 23.58 × 0.133519
-/// = 3.1484 Hz. L = 3 m is outside 4 m ..= 100 m: not applicable, stated; informative passes,
-/// required fails.
+/// = 3.1484 Hz. L = 3 m is outside 4 m ..= 100 m: not applicable, stated; informative reads
+/// INFO, required fails.
 #[test]
 fn figure_6_10_long_span_branch_and_not_applicable_short_span() {
     let f = run(
@@ -248,7 +252,7 @@ fn figure_6_10_long_span_branch_and_not_applicable_short_span() {
         ..Deck::default()
     };
     let f = run(&short, "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.detail.contains("not applicable"), "{}", f.detail);
     assert!(f.limit.is_nan());
     let f = run(
@@ -357,7 +361,7 @@ fn comparison_at_a_crawl_is_governed_by_lm71() {
         "    kind: dynamic_factor_envelope\n    maintenance: standard\n",
     );
     assert!(f.informative, "{}", f.detail);
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.value < 1.0, "{}", f.value);
     assert_close(f.limit, 1.0, 0.0, 0.0);
     assert!(f.detail.contains("Table 6.2 case 5.1"), "{}", f.detail);
@@ -454,6 +458,8 @@ fn comparison_at_resonance_is_governed_by_the_trains() {
         "    kind: dynamic_factor_envelope\n    maintenance: standard\n    speed_factor: 1.2\n",
     );
     assert!(f.informative);
+    // Issue 24 (item 4): over the reference, an informative check is still no pass and no fail.
+    assert_eq!(f.status, Status::Info);
     assert!(f.value > 1.0, "{}", f.value);
     assert!(
         f.detail.contains("trains' dynamic effect governs"),

@@ -33,18 +33,35 @@ use crate::model::error::{FieldError, InputError};
 use crate::units::{format_limit, format_sig, format_utilization, kmh_to_ms, ms_to_kmh};
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// The outcome of a check, or of a design: a check is met, not met, or informative (it states
+/// where the design lies and is neither a pass nor a fail). In the JSON it is written
+/// `"pass"`, `"fail"` or `"info"`; every other output prints [`Status::label`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Status {
     Pass,
     Fail,
+    /// An informative check: reported with its value beside its reference, never counted.
+    Info,
 }
 
 impl Status {
+    /// "PASS", "FAIL" or "INFO", as text, Markdown, JUnit and the reports print it.
     pub fn label(self) -> &'static str {
         match self {
             Status::Pass => "PASS",
             Status::Fail => "FAIL",
+            Status::Info => "INFO",
+        }
+    }
+
+    /// The verdict over several statuses: a fail if any fails, else a pass (informative
+    /// checks neither pass nor fail a design).
+    pub fn verdict(all: impl IntoIterator<Item = Status>) -> Status {
+        if all.into_iter().any(|s| s == Status::Fail) {
+            Status::Fail
+        } else {
+            Status::Pass
         }
     }
 }
@@ -133,8 +150,8 @@ pub struct Finding {
     /// Whether the limit is a maximum ("max") or a minimum ("min").
     pub sense: &'static str,
     pub status: Status,
-    /// An informative check: it always passes, and its value, limit and utilization say where
-    /// the design lies (for example f1 against EN 1991-2 Figure 6.10).
+    /// An informative check: its status is [`Status::Info`], and its value, limit and
+    /// utilization say where the design lies (for example f1 against EN 1991-2 Figure 6.10).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub informative: bool,
     pub governing: Governing,
@@ -239,11 +256,7 @@ pub fn evaluate(rules: &RuleSet, design: &Design, analysis: &Analysis) -> Outcom
         .iter()
         .map(|c| evaluate_check(c, design, analysis, &comparisons))
         .collect();
-    let status = if findings.iter().all(|f| f.status == Status::Pass) {
-        Status::Pass
-    } else {
-        Status::Fail
-    };
+    let status = Status::verdict(findings.iter().map(|f| f.status));
     Outcome {
         status,
         findings,
@@ -413,7 +426,9 @@ fn evaluate_check(
     };
     // A tiny tolerance keeps a value equal to its limit (to round-off) passing. A value that is
     // not a finite number (nothing to measure) never passes.
-    let status = if m.informative || (utilization.is_finite() && utilization <= 1.0 + 1e-9) {
+    let status = if m.informative {
+        Status::Info
+    } else if utilization.is_finite() && utilization <= 1.0 + 1e-9 {
         Status::Pass
     } else {
         Status::Fail
