@@ -184,6 +184,21 @@ fn figure_6_10_within_limits_passes() {
     assert_close(f.utilization, 0.8, 1e-9, 0.0);
     assert_eq!(f.sense, "min");
     assert!(f.detail.contains("static method"), "{}", f.detail);
+    // Issue 24 (item 8): the upper bound 10.0799 Hz is a maximum, so it prints rounded down,
+    // 10.07 Hz, in every appearance (it printed 10.08 Hz in the detail and one working line).
+    let texts: Vec<String> = std::iter::once(f.detail.clone())
+        .chain(
+            f.working
+                .iter()
+                .flat_map(|w| [w.formula.clone(), w.substituted.clone(), w.result.clone()]),
+        )
+        .collect();
+    assert!(!texts.iter().any(|t| t.contains("10.08")), "{texts:?}");
+    assert_eq!(
+        texts.iter().filter(|t| t.contains("10.07 Hz")).count(),
+        3,
+        "{texts:?}"
+    );
     let f = run(
         &Deck::default(),
         "    kind: first_frequency_limits\n    required: true\n",

@@ -190,10 +190,12 @@ pub(super) fn frequency_limits(design: &Design, a: &Analysis, required: bool) ->
             ),
         };
     };
+    // Each bound prints the same wherever it appears, rounded in its strict direction: the
+    // lower up, the upper down (10.0799 Hz reads 10.07 Hz, never 10.08 Hz).
     let lower_text = if l <= 20.0 {
-        format!("80/L = {} Hz", format_sig(lim.lower, 4))
+        format!("80/L = {}", q_limit(lim.lower, "Hz", true))
     } else {
-        format!("23.58 L^-0.592 = {} Hz", format_sig(lim.lower, 4))
+        format!("23.58 L^-0.592 = {}", q_limit(lim.lower, "Hz", true))
     };
     // The bound nearer to being exceeded governs: lower/f1 against f1/upper.
     let (u_low, u_up) = (lim.lower / f1, f1 / lim.upper);
@@ -238,10 +240,10 @@ pub(super) fn frequency_limits(design: &Design, a: &Analysis, required: bool) ->
             "max(n0,lower / f1, f1 / n0,upper)",
             format!(
                 "max({} / {}, {} / {})",
-                q(lim.lower, "Hz"),
+                q_limit(lim.lower, "Hz", true),
                 q(f1, "Hz"),
                 q(f1, "Hz"),
-                q(lim.upper, "Hz")
+                q_limit(lim.upper, "Hz", false)
             ),
             if max { "upper" } else { "lower" }.to_string(),
         ),
@@ -278,9 +280,9 @@ pub(super) fn frequency_limits(design: &Design, a: &Analysis, required: bool) ->
         informative: !required,
         working,
         detail: format!(
-            "{mode}: f1 = {} Hz against {lower_text} <= n0 <= 94.76 L^-0.748 = {} Hz for L = {} m ({rule}); {verdict}",
+            "{mode}: f1 = {} Hz against {lower_text} <= n0 <= 94.76 L^-0.748 = {} for L = {} m ({rule}); {verdict}",
             format_sig(f1, 4),
-            format_sig(lim.upper, 4),
+            q_limit(lim.upper, "Hz", false),
             format_sig(l, 5)
         ),
     }
