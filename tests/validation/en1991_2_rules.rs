@@ -563,6 +563,63 @@ fn lm71_deflection_against_l_over_600() {
     assert_close(g.value, 1.21 * f.value, 1e-6, 0.0);
 }
 
+/// Issue 24 (item 5): on a continuous beam EN 1990 A2.4.4.2.3 loads LM71 and SW/0; each
+/// model's largest deflection is printed and the larger one is named as governing (the check
+/// said "under Φ × α LM71" where SW/0 governed). Two 20 m spans: the value is the larger of the
+/// two working lines, and the governing point and the detail name that model.
+#[test]
+fn lm71_deflection_on_a_continuous_beam_names_the_governing_model() {
+    let deck = Deck {
+        spans: "[20 m, 20 m]",
+        ..Deck::default()
+    };
+    let f = run(
+        &deck,
+        "    kind: lm71_deflection_ratio\n    limit: 600\n    maintenance: standard\n",
+    );
+    let line = |model: &str| {
+        f.working
+            .iter()
+            .find(|w| w.quantity == format!("deflection under Φ × α {model}"))
+            .unwrap_or_else(|| panic!("no line for {model}: {:?}", f.working))
+    };
+    let mm = |w: &guideway::rules::WorkingLine| -> f64 {
+        w.result.trim_end_matches(" mm").parse().unwrap()
+    };
+    let (lm71, sw0) = (mm(line("LM71")), mm(line("SW/0")));
+    let (governs, larger) = if sw0 > lm71 {
+        ("SW/0", sw0)
+    } else {
+        ("LM71", lm71)
+    };
+    // The lines print four significant digits.
+    assert_close(f.value, larger, 1e-3, 0.0);
+    let point = f.governing.point.as_deref().unwrap();
+    assert_eq!(point, format!("max deflection under Φ × α {governs}"));
+    let g = f
+        .working
+        .iter()
+        .find(|w| w.quantity == "governing load model")
+        .expect("a governing-model line");
+    assert!(g.result.starts_with(governs), "{g:?}");
+    assert!(
+        f.detail.contains(&format!("{governs} governs")),
+        "{}",
+        f.detail
+    );
+    // One span: LM71 alone, no comparison to make.
+    let f = run(
+        &Deck::default(),
+        "    kind: lm71_deflection_ratio\n    limit: 600\n    maintenance: standard\n",
+    );
+    assert!(f.working.iter().all(|w| !w.quantity.contains("SW/0")));
+    assert!(
+        !f.working
+            .iter()
+            .any(|w| w.quantity == "governing load model")
+    );
+}
+
 // --- several trains: the governing train is named ----------------------------------------
 
 /// All ten HSLM-A trains at 350 and 360 km/h on the 20 m, 5 Hz deck. Only HSLM-A3 has a first

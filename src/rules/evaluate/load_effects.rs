@@ -550,52 +550,103 @@ pub(super) fn lm71_deflection(
     let Ok((l_phi, phi)) = factors else {
         return super::missing("bridge.spans", "mm", true);
     };
-    let w = |x: f64| {
-        lm::classified_extremes(beam, Quantity::Deflection, x, alpha)
-            .map(|e| phi * e.adverse().value.abs())
-            .unwrap_or(f64::NAN)
-    };
+    // EN 1990 A2.4.4.2.3 loads a continuous beam with LM71 and with SW/0: each model's own
+    // largest deflection over every span, the larger of the two governs (and is named).
+    let models = lm::models_for(beam);
     let supports = beam.supports();
-    // (utilization, deflection m, span index, x)
-    let mut best = (f64::NEG_INFINITY, f64::NAN, 0, f64::NAN);
-    for (i, span) in beam.spans.iter().enumerate() {
-        let (x, wx) = max_on(&w, supports[i], supports[i + 1]);
-        let u = wx / (span.length / limit);
-        if u > best.0 * (1.0 + 1e-9) || !best.0.is_finite() {
-            best = (u, wx, i, x);
+    // Per model, in the order of `models`: (model, utilization, deflection m, span index, x)
+    // at that model's largest utilization.
+    let per_model: Vec<(StaticModel, f64, f64, usize, f64)> = models
+        .iter()
+        .map(|&m| {
+            let w = |x: f64| {
+                model_extremes(beam, Quantity::Deflection, x, alpha, m)
+                    .map(|e| phi * e.adverse().value.abs())
+                    .unwrap_or(f64::NAN)
+            };
+            let mut best = (f64::NEG_INFINITY, f64::NAN, 0, f64::NAN);
+            for (i, span) in beam.spans.iter().enumerate() {
+                let (x, wx) = max_on(&w, supports[i], supports[i + 1]);
+                let u = wx / (span.length / limit);
+                if u > best.0 * (1.0 + 1e-9) || !best.0.is_finite() {
+                    best = (u, wx, i, x);
+                }
+            }
+            (m, best.0, best.1, best.2, best.3)
+        })
+        .collect();
+    // The governing model: the largest utilization; a tie (to round-off) keeps the first, LM71.
+    let mut g = 0;
+    for (k, p) in per_model.iter().enumerate() {
+        let bu = per_model[g].1;
+        if p.1 > bu * (1.0 + 1e-9) || !bu.is_finite() {
+            g = k;
         }
     }
-    let (_, wmax, i, x) = best;
+    let (model, _, wmax, i, x) = per_model[g];
     let l = spans[i];
-    let models: Vec<&str> = lm::models_for(beam).iter().map(|m| m.label()).collect();
-    let working = vec![
-        WorkingLine::new(
-            "dynamic factor",
-            &format!("Φ for L_Φ, {}", en::determinant_length_case(spans.len())),
-            format!("L_Φ = {}", q(l_phi, "m")),
-            format_sig(phi, 4),
-        ),
-        WorkingLine::new(
-            "deflection under Φ × α LM71",
+    let labels: Vec<&str> = models.iter().map(|m| m.label()).collect();
+    let mut working = vec![WorkingLine::new(
+        "dynamic factor",
+        &format!("Φ for L_Φ, {}", en::determinant_length_case(spans.len())),
+        format!("L_Φ = {}", q(l_phi, "m")),
+        format_sig(phi, 4),
+    )];
+    for &(m, _, wm, im, xm) in &per_model {
+        working.push(WorkingLine::new(
+            &format!("deflection under Φ × α {}", m.label()),
             &format!(
                 "Φ × α × w({}), at the most adverse position (exact influence line)",
-                models.join(" \"+\" ")
+                m.label()
             ),
             format!(
                 "α = {}, span {}, x = {}",
                 format_sig(alpha, 3),
-                i + 1,
-                q(x, "m")
+                im + 1,
+                q(xm, "m")
             ),
-            q(wmax * 1e3, "mm"),
-        ),
-        WorkingLine::new(
-            "limit",
-            "L / N, EN 1990 A2.4.4.2.3",
-            format!("{} / {}", q(l * 1e3, "mm"), format_sig(limit, 6)),
-            q_limit(l / limit * 1e3, "mm", false),
-        ),
-    ];
+            q(wm * 1e3, "mm"),
+        ));
+    }
+    let others: Vec<&(StaticModel, f64, f64, usize, f64)> = per_model
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| *k != g)
+        .map(|(_, p)| p)
+        .collect();
+    if !others.is_empty() {
+        let against: Vec<String> = others
+            .iter()
+            .map(|p| format!("{} ({})", q(p.2 * 1e3, "mm"), p.0.label()))
+            .collect();
+        working.push(WorkingLine::new(
+            "governing load model",
+            &format!("the larger of {}", labels.join(" and ")),
+            format!(
+                "{} ({}) against {}",
+                q(wmax * 1e3, "mm"),
+                model.label(),
+                against.join(", ")
+            ),
+            format!("{}, {}", model.label(), q(wmax * 1e3, "mm")),
+        ));
+    }
+    working.push(WorkingLine::new(
+        "limit",
+        "L / N, EN 1990 A2.4.4.2.3",
+        format!("{} / {}", q(l * 1e3, "mm"), format_sig(limit, 6)),
+        q_limit(l / limit * 1e3, "mm", false),
+    ));
+    let alternatives: String = others
+        .iter()
+        .map(|p| {
+            format!(
+                "; under Φ × α {} {} mm",
+                p.0.label(),
+                format_sig(p.2 * 1e3, 4)
+            )
+        })
+        .collect();
     Measure {
         working,
         value: wmax * 1e3,
@@ -604,17 +655,22 @@ pub(super) fn lm71_deflection(
         max: true,
         governing: Governing {
             span: Some(i + 1),
-            point: Some("max deflection under Φ × α LM71".into()),
+            point: Some(format!("max deflection under Φ × α {}", model.label())),
             x_m: Some(x),
             ..Default::default()
         },
         informative: false,
         detail: format!(
-            "deflection {} mm = L/{} at x = {} m under Φ × α ({}) with Φ{} = {} for L_Φ = {} m ({}), α = {}, against L/{} = {} mm",
+            "deflection {} mm = L/{} at x = {} m under Φ × α ({}){} with Φ{} = {} for L_Φ = {} m ({}), α = {}, against L/{} = {} mm",
             format_sig(wmax * 1e3, 4),
             format_sig(l / wmax, 4),
             format_sig(x, 5),
-            models.join(" \"+\" "),
+            labels.join(" \"+\" "),
+            if others.is_empty() {
+                String::new()
+            } else {
+                format!(", {} governs{alternatives}", model.label())
+            },
             match maintenance {
                 Maintenance::Careful => "2",
                 Maintenance::Standard => "3",
@@ -626,6 +682,20 @@ pub(super) fn lm71_deflection(
             format_sig(limit, 4),
             format_sig(l / limit * 1e3, 4),
         ),
+    }
+}
+
+/// The most adverse placements of one static load model (see [`lm::models_for`]).
+fn model_extremes(
+    beam: &crate::dynamics::Beam,
+    quantity: Quantity,
+    x: f64,
+    alpha: f64,
+    model: StaticModel,
+) -> Result<lm::ModelExtremes, lm::LoadModelError> {
+    match model {
+        StaticModel::Lm71 => lm::lm71_extremes(beam, quantity, x, alpha),
+        StaticModel::Sw0 => lm::sw0_extremes(beam, quantity, x, alpha),
     }
 }
 
