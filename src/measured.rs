@@ -5,7 +5,8 @@
 
 use crate::analysis::Analysis;
 use crate::model::Design;
-use crate::rules::{CheckKind, Finding, RuleSet, evaluate};
+use crate::rules::evaluate::frequency::F1_QUANTITY;
+use crate::rules::{CheckKind, Finding, RuleSet, WorkingLine, evaluate};
 use crate::units::{format_sig, ms_to_kmh};
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +35,31 @@ pub struct PeakComparison {
     pub outside_band: bool,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
+}
+
+/// The measured f1 beside the computed one (mode 1 of the analysis), banded like the peaks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct F1Comparison {
+    pub measured_hz: f64,
+    pub computed_hz: f64,
+    /// measured / computed.
+    pub ratio: f64,
+    /// The ratio lies outside the design's band of agreement.
+    pub outside_band: bool,
+}
+
+/// The measured f1 against the computed one, when the design gives a measured f1.
+pub fn compare_f1(design: &Design, a: &Analysis) -> Option<F1Comparison> {
+    let m = design.measurements.f1.as_ref()?;
+    let computed = a.derived.f1_hz;
+    let ratio = m.value / computed;
+    let (low, high) = design.measurements.band();
+    Some(F1Comparison {
+        measured_hz: m.value,
+        computed_hz: computed,
+        ratio,
+        outside_band: !(low..=high).contains(&ratio),
+    })
 }
 
 /// The speeds at which measurements were taken, m/s: the analysis must include them.
@@ -117,5 +143,53 @@ pub fn measured_frequency_findings(rules: &RuleSet, design: &Design, a: &Analysi
         derived: a.derived.with_f1(m.value),
         ..a.clone()
     };
-    evaluate(&subset, design, &measured).findings
+    let mut findings = evaluate(&subset, design, &measured).findings;
+    // The working states f1 as the analysis' mode 1; here it is the measured value, which is
+    // said, and set beside the computed f1 in the band the measured peaks are read in.
+    let lines = measured_f1_lines(design, a);
+    for f in &mut findings {
+        if let Some(k) = f.working.iter().position(|w| w.quantity == F1_QUANTITY) {
+            f.working.splice(k..=k, lines.iter().cloned());
+        }
+    }
+    findings
+}
+
+/// The working lines of a measured f1: its value and source, and its ratio to the computed f1
+/// against the band of agreement.
+fn measured_f1_lines(design: &Design, a: &Analysis) -> Vec<WorkingLine> {
+    let (Some(m), Some(c)) = (&design.measurements.f1, compare_f1(design, a)) else {
+        return vec![];
+    };
+    let (low, high) = design.measurements.band();
+    let hz = |v: f64| format!("{} Hz", format_sig(v, 4));
+    vec![
+        WorkingLine::new(
+            F1_QUANTITY,
+            &match &m.source {
+                Some(s) => format!("f1, measured ({s})"),
+                None => "f1, measured".to_string(),
+            },
+            String::new(),
+            hz(c.measured_hz),
+        ),
+        WorkingLine::new(
+            "measured against computed f1",
+            &format!(
+                "f1,measured / f1,computed (mode 1 of the analysis); agreement: {} to {}",
+                format_sig(low, 4),
+                format_sig(high, 4)
+            ),
+            format!("{} / {}", hz(c.measured_hz), hz(c.computed_hz)),
+            format!(
+                "{}{}",
+                format_sig(c.ratio, 3),
+                if c.outside_band {
+                    ", outside the band"
+                } else {
+                    ", inside the band"
+                }
+            ),
+        ),
+    ]
 }

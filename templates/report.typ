@@ -219,7 +219,7 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
     table.header[Speed (km/h)][Point][Quantity][Measured][Computed][Unit][Ratio][Source],
     ..data.measured.map(m => (m.speed_text, m.point, m.quantity, m.measured_text, m.computed_text, m.unit, if m.at("outside_band", default: false) [#m.ratio_text #text(weight: "bold", fill: fail-color)[outside band]] else [#m.ratio_text], m.source)).flatten(),
   )
-  #text(7.5pt, fill: muted)[Computed: the peak of the envelope over trains at that point, at the nearest analysed speed (train: #data.measured.first().train). Ratio = measured / computed.]
+  #text(7.5pt, fill: muted)[Computed: the peak of the envelope over trains at that point, at the nearest analysed speed (train: #data.measured.first().train).#if data.measured.any(m => m.quantity == "f1") [ Computed f1: mode 1 of the analysis.] Ratio = measured / computed.]
   // measured against computed: the band of agreement and the comment on ratios outside it
   #if data.at("measured_note", default: "") != "" [#block(inset: (left: 6pt, y: 2pt), stroke: (left: 2pt + fail-color), text(7.8pt, data.measured_note))]
 ]

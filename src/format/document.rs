@@ -149,6 +149,12 @@ pub struct MeasurementsOut {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
     pub computed_f1_hz: f64,
+    /// Measured f1 / computed f1, when f1 was measured.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f1_ratio: Option<f64>,
+    /// The f1 ratio lies outside `ratio_band` (present only then, as for the peaks).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub f1_outside_band: bool,
     pub peaks: Vec<crate::measured::PeakComparison>,
     /// The band [low, high] of measured / computed ratios taken as agreement.
     #[serde(default)]
@@ -364,7 +370,10 @@ fn measurements(
     if m.f1.is_none() && m.damping.is_none() && m.peaks.is_empty() {
         return None;
     }
+    let f1 = crate::measured::compare_f1(design, analysis);
     Some(MeasurementsOut {
+        f1_ratio: f1.map(|c| c.ratio),
+        f1_outside_band: f1.is_some_and(|c| c.outside_band),
         f1_hz: m.f1.as_ref().map(|x| x.value),
         f1_source: m.f1.as_ref().and_then(|x| x.source.clone()),
         damping_ratio: m.damping.as_ref().map(|x| x.value),

@@ -1531,7 +1531,8 @@ fn result_tables(design: &Design, a: &Analysis) -> ResultTables {
 /// it, what that says about the model.
 fn measured_note(design: &Design, a: &Analysis) -> String {
     let peaks = crate::measured::compare_peaks(design, a);
-    if peaks.is_empty() {
+    let f1 = crate::measured::compare_f1(design, a);
+    if peaks.is_empty() && f1.is_none() {
         return String::new();
     }
     let (low, high) = design.measurements.band();
@@ -1548,6 +1549,7 @@ fn measured_note(design: &Design, a: &Analysis) -> String {
     let ratios: Vec<f64> = peaks
         .iter()
         .flat_map(|p| [p.deflection_ratio, p.acceleration_ratio])
+        .chain(std::iter::once(f1.map(|c| c.ratio)))
         .flatten()
         .filter(|r| !(low..=high).contains(r))
         .collect();
@@ -1595,6 +1597,28 @@ fn measured_rows(design: &Design, a: &Analysis) -> Vec<MeasuredRow> {
         if let (Some(x), Some(r)) = (m.measured_acceleration_m_s2, m.acceleration_ratio) {
             push("acceleration", "m/s²", x, m.computed_acceleration_m_s2, r);
         }
+    }
+    // The measured f1 against mode 1 of the analysis, in the same band (last, so that the
+    // table's note names the train of the first peak).
+    if let Some(c) = crate::measured::compare_f1(design, a) {
+        rows.push(MeasuredRow {
+            speed_text: "–".into(),
+            point: "mode 1".into(),
+            quantity: "f1".into(),
+            measured_text: format_sig(c.measured_hz, 4),
+            computed_text: format_sig(c.computed_hz, 4),
+            unit: "Hz".into(),
+            ratio_text: format_sig(c.ratio, 3),
+            ratio: c.ratio,
+            train: String::new(),
+            source: design
+                .measurements
+                .f1
+                .as_ref()
+                .and_then(|m| m.source.clone())
+                .unwrap_or_default(),
+            outside_band: c.outside_band,
+        });
     }
     rows
 }

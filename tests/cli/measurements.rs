@@ -74,6 +74,65 @@ fn measured_f1_is_checked_and_measured_peaks_are_listed_beside_computed() {
     }
 }
 
+/// Issue 24 (item 9): the measured f1 is labelled measured in the working (it read "f1, mode 1
+/// of the analysis") and is banded against the computed f1 as the measured peaks are:
+/// 9.15 Hz / 6.77 Hz = 1.352, outside the default band 0.8 to 1.25.
+#[test]
+fn measured_f1_is_labelled_measured_and_banded_against_the_computed_f1() {
+    let out = guideway(&[
+        "check",
+        "examples/shanghai-measured.yaml",
+        "--format",
+        "json",
+    ]);
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = doc["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "SHM-F1-MEASURED")
+        .unwrap();
+    let working = m["working"].as_array().unwrap();
+    let f1 = working
+        .iter()
+        .find(|w| w["quantity"] == "first natural frequency")
+        .unwrap();
+    assert_eq!(f1["formula"], "f1, measured (Ji et al. 2024, Figure 9)");
+    assert_eq!(f1["result"], "9.15 Hz");
+    assert!(
+        !working.iter().any(|w| w["formula"]
+            .as_str()
+            .unwrap()
+            .contains("mode 1 of the analysis")
+            && w["result"] == "9.15 Hz"),
+        "{working:?}"
+    );
+    let band = working
+        .iter()
+        .find(|w| w["quantity"] == "measured against computed f1")
+        .unwrap();
+    assert_eq!(band["substituted"], "9.15 Hz / 6.77 Hz");
+    assert_eq!(band["result"], "1.35, outside the band");
+    let ratio = doc["measurements"]["f1_ratio"].as_f64().unwrap();
+    assert!((ratio - 9.15 / 6.77).abs() < 1e-9, "{ratio}");
+    assert_eq!(doc["measurements"]["f1_outside_band"], true);
+    // The computed f1's own check still says where its f1 comes from.
+    let computed = doc["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "SHM-F1")
+        .unwrap();
+    assert!(
+        computed["working"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w["formula"] == "f1, mode 1 of the analysis"),
+        "{computed}"
+    );
+}
+
 #[test]
 fn identify_plot_is_an_svg_with_the_spectrum_and_the_decay() {
     let dir = tempfile::tempdir().unwrap();

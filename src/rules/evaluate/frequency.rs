@@ -8,6 +8,10 @@ use crate::analysis::Analysis;
 use crate::model::Design;
 use crate::units::{format_sig, ms_to_kmh};
 
+/// The quantity of the working line that states f1 (a measured f1 replaces that line, see
+/// `measured::measured_frequency_findings`).
+pub const F1_QUANTITY: &str = "first natural frequency";
+
 /// The inputs every frequency check starts from: the design speed, l and f1.
 fn inputs(design: &Design, a: &Analysis) -> Vec<WorkingLine> {
     let d = &a.derived;
@@ -26,7 +30,7 @@ fn inputs(design: &Design, a: &Analysis) -> Vec<WorkingLine> {
             q(d.span_length_m, "m"),
         ),
         WorkingLine::new(
-            "first natural frequency",
+            F1_QUANTITY,
             "f1, mode 1 of the analysis",
             String::new(),
             q(d.f1_hz, "Hz"),

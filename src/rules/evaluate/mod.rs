@@ -16,7 +16,7 @@
 //! `detail` sentence stays as it was (a JSON contract).
 
 mod en1991;
-mod frequency;
+pub mod frequency;
 mod load_effects;
 mod row;
 mod statics;
