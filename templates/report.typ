@@ -26,7 +26,7 @@
     grid(
       columns: (1fr, auto),
       gutter: 6mm,
-      align(left, c.project),
+      align(left)[#c.project#if data.at("document_id", default: "") != "" [ · #data.document_id]],
       align(right)[guideway report · #text(fill: verdict-color, weight: "bold", c.status) · #c.date],
     )
     v(-0.3em)

@@ -242,6 +242,20 @@ pub(super) fn counts(view: &ReportView) -> Counts {
     }
 }
 
+/// The document's number and revision for the running header of every printed page, e.g.
+/// "Doc. GW-CALC-0042, rev. C" (empty when the design's `document:` gives neither), so that a
+/// page taken out of the report still says which issue it belongs to.
+pub(super) fn document_id(view: &ReportView) -> String {
+    let d = &view.cover.document;
+    let (n, r) = (d.number.trim(), d.revision.trim());
+    match (n.is_empty(), r.is_empty()) {
+        (true, true) => String::new(),
+        (false, true) => format!("Doc. {n}"),
+        (true, false) => format!("Rev. {r}"),
+        (false, false) => format!("Doc. {n}, rev. {r}"),
+    }
+}
+
 /// The resonance diagram's speed range as displayed, e.g. "20 to 600 km/h".
 pub(super) fn range_text(view: &ReportView) -> String {
     let r = &view.plots.resonance;

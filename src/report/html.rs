@@ -97,13 +97,19 @@ pub fn render(
     tera.render(TEMPLATE_NAME, &ctx).map_err(html_err)
 }
 
-/// The `@page` rule of the printed report: a running header (project, status and date) and
+/// The `@page` rule of the printed report: a running header (project, document number and
+/// revision when given, status and date) and
 /// "Page n of N" in the page margins. The project name is the user's text: it goes in as a
 /// CSS string with every character but letters, digits, spaces and plain punctuation written
 /// as a hex escape, so it can neither end the string nor the `<style>` element.
 pub fn print_page(view: &ReportView) -> String {
     let c = &view.cover;
-    let left = css_string(&format!("{} · guideway report", c.project));
+    let doc = context::document_id(view);
+    let left = if doc.is_empty() {
+        css_string(&format!("{} · guideway report", c.project))
+    } else {
+        css_string(&format!("{} · {doc} · guideway report", c.project))
+    };
     let right = css_string(&format!("{} · {}", c.status.label(), c.date));
     format!(
         "@page {{ @top-left {{ content: {left}; font-size: 8pt; color: #5b6475; }} @top-right {{ content: {right}; font-size: 8pt; color: #5b6475; }} @bottom-right {{ content: \"Page \" counter(page) \" of \" counter(pages); font-size: 8pt; color: #5b6475; }} }}"

@@ -25,6 +25,8 @@ struct Data<'a> {
     resonance_range: String,
     has_history: bool,
     captions: Captions,
+    /// Number and revision for the running header ([`context::document_id`]).
+    document_id: String,
 }
 
 /// Renders `view` with its `plots` to PDF bytes.
@@ -46,6 +48,7 @@ pub fn render_with_template(
         resonance_range: context::range_text(view),
         has_history: plots.history.is_some(),
         captions: context::captions(view),
+        document_id: context::document_id(view),
     };
     let json = serde_json::to_string(&data)?;
     let mut figures: Vec<(&str, &str)> = vec![

@@ -225,6 +225,25 @@ fn document_control_rule_scope_and_informative_checks_in_html_and_pdf() {
     assert_eq!(fig["status"], "info");
     assert_eq!(fig["informative"], true);
     assert_eq!(json["document"]["number"], "GW-CALC-0042");
+    // Issue 24 (item 6): number and revision on every page: the PDF's running header and the
+    // HTML's print header.
+    let pdf = std::fs::read(dir.path().join("documented.pdf")).unwrap();
+    let pages = pdf_extract::extract_text_from_mem_by_pages(&pdf).unwrap();
+    assert!(pages.len() > 1);
+    for (k, page) in pages.iter().enumerate() {
+        let page = page.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(
+            page.contains("Doc. GW-CALC-0042, rev. C"),
+            "page {} lacks the document number and revision: {page:.400}",
+            k + 1
+        );
+    }
+    let page_rule = &html[html.find("@page").unwrap()..];
+    let page_rule = &page_rule[..page_rule.find("@bottom-right").unwrap()];
+    assert!(
+        page_rule.contains("Doc. GW-CALC-0042, rev. C"),
+        "{page_rule}"
+    );
     assert_eq!(json["document"]["checked"]["name"], "Checking Person");
     assert_eq!(json["document"]["history"][2]["revision"], "C");
     assert_eq!(
