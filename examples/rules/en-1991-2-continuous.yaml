@@ -21,7 +21,7 @@ not_checked:
 checks:
   - code: EN-ACC
     title: "Peak deck acceleration for the track form"
-    clause: "EN 1990:2002/A1:2005 A2.4.4.2.1(4)P (3.5 m/s^2 ballasted, 5 m/s^2 direct fastening); speeds to 1.2 × line speed, EN 1991-2:2003 6.4.6.2(1)"
+    clause: "EN 1990:2002/A1:2005 A2.4.4.2.1(4)P (3.5 m/s² ballasted, 5 m/s² direct fastening); speeds to 1.2 × line speed, EN 1991-2:2003 6.4.6.2(1)"
     kind: max_deck_acceleration_by_track
     speed_factor: 1.2
   - code: EN-DAMP

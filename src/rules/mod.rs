@@ -59,6 +59,19 @@ mod tests {
         }
     }
 
+    /// Issue 24: titles and clauses are printed as written, so they spell units with SI
+    /// symbols (m/s², not m/s^2).
+    #[test]
+    fn shipped_titles_and_clauses_use_si_unit_symbols() {
+        for (_, file, text) in BUILTIN {
+            for c in parse_rules(file, text).unwrap().checks {
+                for t in [&c.title, &c.clause] {
+                    assert!(!t.contains('^'), "{file} {}: {t}", c.code);
+                }
+            }
+        }
+    }
+
     #[test]
     fn check_codes_are_unique_across_all_shipped_rule_sets() {
         let mut seen = HashSet::new();
