@@ -1558,10 +1558,11 @@ fn measured_note(design: &Design, a: &Analysis) -> String {
     }
     let lo = ratios.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let range = if format_sig(lo, 2) == format_sig(hi, 2) {
-        format_sig(lo, 2)
+    // Three digits, as each ratio prints in the table above it (1.35 there reads 1.35 here).
+    let range = if format_sig(lo, 3) == format_sig(hi, 3) {
+        format_sig(lo, 3)
     } else {
-        format!("{} to {}", format_sig(lo, 2), format_sig(hi, 2))
+        format!("{} to {}", format_sig(lo, 3), format_sig(hi, 3))
     };
     keep_units_on_line(&format!(
         "{band} OUTSIDE THE BAND: {} of the ratios ({range}). The model does not reproduce the measured structure at these speeds (its stiffness, mass, supports or section differ from the real beam's, or the measurement is not of the quantity computed); until the difference is explained, the computed response is not confirmed by the site data.",

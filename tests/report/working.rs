@@ -132,12 +132,14 @@ fn every_check_of_every_example_shows_its_working_in_the_pdf_and_the_html() {
             }
         }
         if name == "shanghai-measured.yaml" {
-            // Issue 13: the measured peaks are 2.3 to 2.5 times the computed ones, outside the
-            // default band of 0.8 to 1.25: flagged beside the ratio and commented.
+            // Issue 13: the measured peaks are 2.33 and 2.48 times the computed ones, outside the
+            // default band of 0.8 to 1.25: flagged beside the ratio and commented. Issue 24
+            // (item 9): the measured f1 is banded too (9.15 / 6.77 = 1.35), and the comment gives
+            // the ratios as the table does, to three digits.
             for t in [&r.pdf_text, &r.html_text] {
                 assert!(t.contains(&squeeze("outside band")), "{name}: no flag");
                 assert!(
-                    t.contains(&squeeze("OUTSIDE THE BAND: 2 of the ratios (2.3 to 2.5)")),
+                    t.contains(&squeeze("OUTSIDE THE BAND: 3 of the ratios (1.35 to 2.48)")),
                     "{name}: no comment"
                 );
             }
