@@ -167,7 +167,19 @@ fn measurements_get_their_own_table_and_markers() {
         .expect("measured table");
     let table = &html[start..start + html[start..].find("</table>").unwrap()];
     let rows: Vec<&str> = table.split("<tr>").skip(2).collect();
-    assert_eq!(rows.len(), 2, "{table}");
+    // The two measured peaks, then (issue 24, item 9) the measured f1 against mode 1 of the
+    // analysis: 9.15 Hz / 6.77 Hz = 1.35, outside the default band.
+    assert_eq!(rows.len(), 3, "{table}");
+    let f1 = rows[2];
+    for needle in [
+        "<td>f1</td>",
+        ">9.15<",
+        ">6.77<",
+        "1.35<strong class=\"flag\"> outside band",
+        "Ji et al. 2024, Figure 9",
+    ] {
+        assert!(f1.contains(needle), "{needle}: {f1}");
+    }
     for (row, (speed, measured)) in rows.iter().zip([(300.0, 1.875), (430.0, 2.0)]) {
         let n = cell_numbers(row);
         // speed, measured, computed, ratio
