@@ -26,7 +26,7 @@
     grid(
       columns: (1fr, auto),
       gutter: 6mm,
-      align(left, c.project),
+      align(left)[#c.project#if data.at("document_id", default: "") != "" [ · #data.document_id]],
       align(right)[guideway report · #text(fill: verdict-color, weight: "bold", c.status) · #c.date],
     )
     v(-0.3em)
@@ -155,11 +155,11 @@
     r.value_text,
     r.limit_text,
     r.unit,
-    [#bar(r) #h(2pt) #r.utilization_text],
+    if r.at("informative", default: false) [—] else [#bar(r) #h(2pt) #r.utilization_text],
     status-text(r.status),
   )).flatten(),
 )
-#text(7.5pt, fill: muted)[Utilization is value / limit, or limit / value for a minimum; above 1.00 the check fails. INFO: an informative check, reported with its value and limit but neither a pass nor a fail, and not counted in the verdict.]
+#text(7.5pt, fill: muted)[Utilization is value / limit, or limit / value for a minimum; above 1.00 the check fails. INFO: an informative check, its value printed beside the reference it is read against (no inequality, no utilization), neither a pass nor a fail, and not counted in the verdict.]
 
 // ---------------------------------------------------------------- working of each check
 // One block per check: every step with its formula, the numbers substituted and the result.
@@ -219,7 +219,7 @@ Design speed #data.derived.design_speed_text\; first natural frequency f1 = #dat
     table.header[Speed (km/h)][Point][Quantity][Measured][Computed][Unit][Ratio][Source],
     ..data.measured.map(m => (m.speed_text, m.point, m.quantity, m.measured_text, m.computed_text, m.unit, if m.at("outside_band", default: false) [#m.ratio_text #text(weight: "bold", fill: fail-color)[outside band]] else [#m.ratio_text], m.source)).flatten(),
   )
-  #text(7.5pt, fill: muted)[Computed: the peak of the envelope over trains at that point, at the nearest analysed speed (train: #data.measured.first().train). Ratio = measured / computed.]
+  #text(7.5pt, fill: muted)[Computed: the peak of the envelope over trains at that point, at the nearest analysed speed (train: #data.measured.first().train).#if data.measured.any(m => m.quantity == "f1") [ Computed f1: mode 1 of the analysis.] Ratio = measured / computed.]
   // measured against computed: the band of agreement and the comment on ratios outside it
   #if data.at("measured_note", default: "") != "" [#block(inset: (left: 6pt, y: 2pt), stroke: (left: 2pt + fail-color), text(7.8pt, data.measured_note))]
 ]

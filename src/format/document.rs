@@ -28,8 +28,9 @@ pub fn source_revision() -> String {
     }
 }
 
-/// Version of the document's layout; bumped only when a key changes meaning.
-pub const DOCUMENT_VERSION: u32 = 1;
+/// Version of the document's layout; bumped only when a key changes meaning. 2: an
+/// informative check's `status` is `"info"` (it was `"pass"`).
+pub const DOCUMENT_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CheckDocument {
@@ -38,8 +39,8 @@ pub struct CheckDocument {
     /// The exact source revision guideway was built from (see [`source_revision`]).
     #[serde(default)]
     pub source_revision: String,
-    /// "pass" or "fail".
-    pub status: String,
+    /// "pass" or "fail" (informative checks neither pass nor fail a design).
+    pub status: Status,
     pub design: DesignInfo,
     pub rules: RulesInfo,
     pub derived: DerivedOut,
@@ -126,8 +127,8 @@ pub struct CheckOut {
     pub utilization: f64,
     /// "max" (value <= limit) or "min" (value >= limit).
     pub sense: String,
-    /// "pass" or "fail".
-    pub status: String,
+    /// "pass", "fail" or, for an informative check, "info".
+    pub status: Status,
     pub governing: Governing,
     /// An informative check: reported, never failing the design.
     #[serde(default)]
@@ -148,6 +149,12 @@ pub struct MeasurementsOut {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
     pub computed_f1_hz: f64,
+    /// Measured f1 / computed f1, when f1 was measured.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f1_ratio: Option<f64>,
+    /// The f1 ratio lies outside `ratio_band` (present only then, as for the peaks).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub f1_outside_band: bool,
     pub peaks: Vec<crate::measured::PeakComparison>,
     /// The band [low, high] of measured / computed ratios taken as agreement.
     #[serde(default)]
@@ -169,13 +176,6 @@ pub struct AnalysisInfo {
     /// analysis made it (a check of the rule set reads it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub deck: Option<serde_json::Value>,
-}
-
-fn status_str(s: Status) -> String {
-    match s {
-        Status::Pass => "pass".into(),
-        Status::Fail => "fail".into(),
-    }
 }
 
 /// Provenance of the inputs, for the document.
@@ -200,7 +200,7 @@ impl CheckDocument {
             document_version: DOCUMENT_VERSION,
             guideway_version: env!("CARGO_PKG_VERSION").into(),
             source_revision: source_revision(),
-            status: status_str(outcome.status),
+            status: outcome.status,
             design: DesignInfo {
                 file: sources.design_file.into(),
                 sha256: sources.design_sha256.into(),
@@ -250,7 +250,7 @@ impl CheckDocument {
                     unit: f.unit.clone(),
                     utilization: f.utilization,
                     sense: f.sense.into(),
-                    status: status_str(f.status),
+                    status: f.status,
                     governing: Governing {
                         speed_kmh: f.governing.speed_kmh.map(crate::units::tidy),
                         ..f.governing.clone()
@@ -306,26 +306,23 @@ impl CheckDocument {
             .max_by(|a, b| a.utilization.total_cmp(&b.utilization))
     }
 
-    /// How a check reads in text, Markdown, JUnit and the reports: "INFO" for an informative
-    /// check (whatever its JSON `status`), else "PASS" or "FAIL".
+    /// How a check reads in text, Markdown, JUnit and the reports: "PASS", "FAIL" or "INFO".
     pub fn label(c: &CheckOut) -> &'static str {
-        if c.informative {
-            "INFO"
-        } else if c.status == "pass" {
-            "PASS"
-        } else {
-            "FAIL"
-        }
+        c.status.label()
     }
 
     /// (checks that count, of them passing, informative checks): informative checks never
     /// count towards "n of n checks pass".
     pub fn counts(&self) -> (usize, usize, usize) {
-        let info = self.checks.iter().filter(|c| c.informative).count();
+        let info = self
+            .checks
+            .iter()
+            .filter(|c| c.status == Status::Info)
+            .count();
         let passed = self
             .checks
             .iter()
-            .filter(|c| !c.informative && c.status == "pass")
+            .filter(|c| c.status == Status::Pass)
             .count();
         (self.checks.len() - info, passed, info)
     }
@@ -373,7 +370,10 @@ fn measurements(
     if m.f1.is_none() && m.damping.is_none() && m.peaks.is_empty() {
         return None;
     }
+    let f1 = crate::measured::compare_f1(design, analysis);
     Some(MeasurementsOut {
+        f1_ratio: f1.map(|c| c.ratio),
+        f1_outside_band: f1.is_some_and(|c| c.outside_band),
         f1_hz: m.f1.as_ref().map(|x| x.value),
         f1_source: m.f1.as_ref().and_then(|x| x.source.clone()),
         damping_ratio: m.damping.as_ref().map(|x| x.value),

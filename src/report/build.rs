@@ -77,13 +77,17 @@ fn check_row(f: &Finding) -> CheckRow {
         .collect();
     // The verdict and utilization are the rule evaluation's, not a re-computation from rounded
     // numbers (a count against a limit of 0 has no value / limit).
-    row.status = f.status.label().to_string();
+    row.status = f.status;
     row.utilization = f.utilization;
     row.utilization_text = fmt_utilization(f.utilization);
-    // An informative check always "passes" in the evaluation; the report says what it is.
-    if f.informative {
-        row.status = "INFO".to_string();
-        row.informative = true;
+    row.informative = f.status == Status::Info;
+    // An informative check states where the design lies: its reference beside the value, with
+    // no comparison sign (and the templates draw no utilization bar for it).
+    if row.informative {
+        row.limit_text = format!(
+            "reference {}",
+            crate::units::format_limit(f.limit, f.sense == "min")
+        );
     }
     row
 }
@@ -892,7 +896,7 @@ pub fn build(
             rules_id: rules.id.clone(),
             rules_title: rules.title.clone(),
             rules_version: rules.version.clone(),
-            status: status.label().into(),
+            status,
             date: p.date.into(),
             guideway_version: env!("CARGO_PKG_VERSION").into(),
             source_revision: crate::format::document::source_revision(),
@@ -1527,7 +1531,8 @@ fn result_tables(design: &Design, a: &Analysis) -> ResultTables {
 /// it, what that says about the model.
 fn measured_note(design: &Design, a: &Analysis) -> String {
     let peaks = crate::measured::compare_peaks(design, a);
-    if peaks.is_empty() {
+    let f1 = crate::measured::compare_f1(design, a);
+    if peaks.is_empty() && f1.is_none() {
         return String::new();
     }
     let (low, high) = design.measurements.band();
@@ -1544,6 +1549,7 @@ fn measured_note(design: &Design, a: &Analysis) -> String {
     let ratios: Vec<f64> = peaks
         .iter()
         .flat_map(|p| [p.deflection_ratio, p.acceleration_ratio])
+        .chain(std::iter::once(f1.map(|c| c.ratio)))
         .flatten()
         .filter(|r| !(low..=high).contains(r))
         .collect();
@@ -1552,10 +1558,11 @@ fn measured_note(design: &Design, a: &Analysis) -> String {
     }
     let lo = ratios.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let range = if format_sig(lo, 2) == format_sig(hi, 2) {
-        format_sig(lo, 2)
+    // Three digits, as each ratio prints in the table above it (1.35 there reads 1.35 here).
+    let range = if format_sig(lo, 3) == format_sig(hi, 3) {
+        format_sig(lo, 3)
     } else {
-        format!("{} to {}", format_sig(lo, 2), format_sig(hi, 2))
+        format!("{} to {}", format_sig(lo, 3), format_sig(hi, 3))
     };
     keep_units_on_line(&format!(
         "{band} OUTSIDE THE BAND: {} of the ratios ({range}). The model does not reproduce the measured structure at these speeds (its stiffness, mass, supports or section differ from the real beam's, or the measurement is not of the quantity computed); until the difference is explained, the computed response is not confirmed by the site data.",
@@ -1591,6 +1598,28 @@ fn measured_rows(design: &Design, a: &Analysis) -> Vec<MeasuredRow> {
         if let (Some(x), Some(r)) = (m.measured_acceleration_m_s2, m.acceleration_ratio) {
             push("acceleration", "m/s²", x, m.computed_acceleration_m_s2, r);
         }
+    }
+    // The measured f1 against mode 1 of the analysis, in the same band (last, so that the
+    // table's note names the train of the first peak).
+    if let Some(c) = crate::measured::compare_f1(design, a) {
+        rows.push(MeasuredRow {
+            speed_text: "–".into(),
+            point: "mode 1".into(),
+            quantity: "f1".into(),
+            measured_text: format_sig(c.measured_hz, 4),
+            computed_text: format_sig(c.computed_hz, 4),
+            unit: "Hz".into(),
+            ratio_text: format_sig(c.ratio, 3),
+            ratio: c.ratio,
+            train: String::new(),
+            source: design
+                .measurements
+                .f1
+                .as_ref()
+                .and_then(|m| m.source.clone())
+                .unwrap_or_default(),
+            outside_band: c.outside_band,
+        });
     }
     rows
 }

@@ -173,17 +173,32 @@ fn code_damping_without_a_bridge_type_is_a_located_error() {
 // --- first_frequency_limits --------------------------------------------------------------
 
 /// L = 20 m: lower 80 / 20 = 4 Hz; upper 94.76 × 20^-0.748 = 94.76 × e^(−0.748 × 2.995732)
-/// = 94.76 × 0.106373 = 10.0799 Hz. f1 = 5 Hz is within: passes, informative, and the lower
+/// = 94.76 × 0.106373 = 10.0799 Hz. f1 = 5 Hz is within: informative (INFO), and the lower
 /// bound governs (4 / 5 = 0.8 against 5 / 10.08 = 0.50).
 #[test]
 fn figure_6_10_within_limits_passes() {
     let f = run(&Deck::default(), "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.informative);
     assert_close(f.limit, 4.0, 1e-12, 0.0);
     assert_close(f.utilization, 0.8, 1e-9, 0.0);
     assert_eq!(f.sense, "min");
     assert!(f.detail.contains("static method"), "{}", f.detail);
+    // Issue 24 (item 8): the upper bound 10.0799 Hz is a maximum, so it prints rounded down,
+    // 10.07 Hz, in every appearance (it printed 10.08 Hz in the detail and one working line).
+    let texts: Vec<String> = std::iter::once(f.detail.clone())
+        .chain(
+            f.working
+                .iter()
+                .flat_map(|w| [w.formula.clone(), w.substituted.clone(), w.result.clone()]),
+        )
+        .collect();
+    assert!(!texts.iter().any(|t| t.contains("10.08")), "{texts:?}");
+    assert_eq!(
+        texts.iter().filter(|t| t.contains("10.07 Hz")).count(),
+        3,
+        "{texts:?}"
+    );
     let f = run(
         &Deck::default(),
         "    kind: first_frequency_limits\n    required: true\n",
@@ -192,7 +207,7 @@ fn figure_6_10_within_limits_passes() {
     assert!(!f.informative);
 }
 
-/// f1 = 3.5 Hz < 4 Hz: outside. Informative: still passes, the detail says a dynamic
+/// f1 = 3.5 Hz < 4 Hz: outside. Informative: status INFO, the detail says a dynamic
 /// analysis is required; `required: true`: fails with utilization 4 / 3.5 = 1.142857.
 /// f1 = 11 Hz > 10.0799 Hz with `required: true`: fails against the upper limit.
 #[test]
@@ -202,7 +217,11 @@ fn figure_6_10_outside_limits_fails_only_when_required() {
         ..Deck::default()
     };
     let f = run(&low, "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(
+        f.status,
+        Status::Info,
+        "informative: neither a pass nor a fail"
+    );
     assert!(
         f.detail.contains("dynamic analysis is required"),
         "{}",
@@ -228,8 +247,8 @@ fn figure_6_10_outside_limits_fails_only_when_required() {
 }
 
 /// L = 30 m: lower 23.58 × 30^-0.592 = 23.58 × e^(−0.592 × 3.401197) = 23.58 × 0.133519
-/// = 3.1484 Hz. L = 3 m is outside 4 m ..= 100 m: not applicable, stated; informative passes,
-/// required fails.
+/// = 3.1484 Hz. L = 3 m is outside 4 m ..= 100 m: not applicable, stated; informative reads
+/// INFO, required fails.
 #[test]
 fn figure_6_10_long_span_branch_and_not_applicable_short_span() {
     let f = run(
@@ -248,7 +267,7 @@ fn figure_6_10_long_span_branch_and_not_applicable_short_span() {
         ..Deck::default()
     };
     let f = run(&short, "    kind: first_frequency_limits\n");
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.detail.contains("not applicable"), "{}", f.detail);
     assert!(f.limit.is_nan());
     let f = run(
@@ -357,7 +376,7 @@ fn comparison_at_a_crawl_is_governed_by_lm71() {
         "    kind: dynamic_factor_envelope\n    maintenance: standard\n",
     );
     assert!(f.informative, "{}", f.detail);
-    assert_eq!(f.status, Status::Pass);
+    assert_eq!(f.status, Status::Info);
     assert!(f.value < 1.0, "{}", f.value);
     assert_close(f.limit, 1.0, 0.0, 0.0);
     assert!(f.detail.contains("Table 6.2 case 5.1"), "{}", f.detail);
@@ -454,6 +473,8 @@ fn comparison_at_resonance_is_governed_by_the_trains() {
         "    kind: dynamic_factor_envelope\n    maintenance: standard\n    speed_factor: 1.2\n",
     );
     assert!(f.informative);
+    // Issue 24 (item 4): over the reference, an informative check is still no pass and no fail.
+    assert_eq!(f.status, Status::Info);
     assert!(f.value > 1.0, "{}", f.value);
     assert!(
         f.detail.contains("trains' dynamic effect governs"),
@@ -540,6 +561,63 @@ fn lm71_deflection_against_l_over_600() {
         "    kind: lm71_deflection_ratio\n    limit: 600\n    maintenance: standard\n    alpha: 1.21\n",
     );
     assert_close(g.value, 1.21 * f.value, 1e-6, 0.0);
+}
+
+/// Issue 24 (item 5): on a continuous beam EN 1990 A2.4.4.2.3 loads LM71 and SW/0; each
+/// model's largest deflection is printed and the larger one is named as governing (the check
+/// said "under Φ × α LM71" where SW/0 governed). Two 20 m spans: the value is the larger of the
+/// two working lines, and the governing point and the detail name that model.
+#[test]
+fn lm71_deflection_on_a_continuous_beam_names_the_governing_model() {
+    let deck = Deck {
+        spans: "[20 m, 20 m]",
+        ..Deck::default()
+    };
+    let f = run(
+        &deck,
+        "    kind: lm71_deflection_ratio\n    limit: 600\n    maintenance: standard\n",
+    );
+    let line = |model: &str| {
+        f.working
+            .iter()
+            .find(|w| w.quantity == format!("deflection under Φ × α {model}"))
+            .unwrap_or_else(|| panic!("no line for {model}: {:?}", f.working))
+    };
+    let mm = |w: &guideway::rules::WorkingLine| -> f64 {
+        w.result.trim_end_matches(" mm").parse().unwrap()
+    };
+    let (lm71, sw0) = (mm(line("LM71")), mm(line("SW/0")));
+    let (governs, larger) = if sw0 > lm71 {
+        ("SW/0", sw0)
+    } else {
+        ("LM71", lm71)
+    };
+    // The lines print four significant digits.
+    assert_close(f.value, larger, 1e-3, 0.0);
+    let point = f.governing.point.as_deref().unwrap();
+    assert_eq!(point, format!("max deflection under Φ × α {governs}"));
+    let g = f
+        .working
+        .iter()
+        .find(|w| w.quantity == "governing load model")
+        .expect("a governing-model line");
+    assert!(g.result.starts_with(governs), "{g:?}");
+    assert!(
+        f.detail.contains(&format!("{governs} governs")),
+        "{}",
+        f.detail
+    );
+    // One span: LM71 alone, no comparison to make.
+    let f = run(
+        &Deck::default(),
+        "    kind: lm71_deflection_ratio\n    limit: 600\n    maintenance: standard\n",
+    );
+    assert!(f.working.iter().all(|w| !w.quantity.contains("SW/0")));
+    assert!(
+        !f.working
+            .iter()
+            .any(|w| w.quantity == "governing load model")
+    );
 }
 
 // --- several trains: the governing train is named ----------------------------------------
