@@ -69,7 +69,13 @@ fn deck_peak(a: &Analysis, top: f64) -> (f64, f64, f64) {
             continue;
         }
         for t in 0..a.trains.len() {
-            let q = deck.at_speed(i, t, Quantity::Acceleration).expect("peaks");
+            // A check's analysis keeps a speed's entry only where it could give the peak over
+            // a check's range (`EnvelopeOptions::per_speed_tops`; tests/validation/
+            // deck_bounds_exact.rs shows the peak is the full one's), so absent entries are
+            // those that cannot.
+            let Some(q) = deck.at_speed(i, t, Quantity::Acceleration) else {
+                continue;
+            };
             for e in [q.max, q.min] {
                 if e.value.abs() > best.0 {
                     best = (e.value.abs(), e.x, s.speed);
