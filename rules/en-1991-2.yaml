@@ -8,7 +8,8 @@
 # EN-TRAINS checks that the trains run cover EN 1991-2:2003 6.4.6.1.1 and Table 6.4: HSLM-A1
 # to A10 for continuous beams and simple spans of 7 m or more (the single critical train of
 # Annex E is not implemented, so all ten), HSLM-B for simple spans under 7 m, and the real
-# trains the design runs. `trains: en-1991-2` in a design file runs that set.
+# trains the design runs. `trains: en-1991-2` in a design file runs that set (HSLM-B with the N
+# and d of Figure 6.14 the designer gives beside it: `[en-1991-2, {hslm-b: {n: 10, d: 3.5 m}}]`).
 id: en-1991-2
 title: EN 1991-2 / EN 1990 Annex A2 dynamic analysis of railway bridges (high-speed)
 version: "2003.1"

@@ -44,6 +44,11 @@ pub fn design_schema() -> Value {
                 "offset": quantity(Length, "distance behind the first force"),
                 "load": quantity(Force, "force"),
             }), &["offset", "load"])},
+            "hslm-b": object(json!({
+                "n": {"type": "integer", "minimum": 10, "maximum": 20,
+                    "description": "HSLM-B's number of point forces N, read from EN 1991-2:2003 Figure 6.14 for the span"},
+                "d": quantity(Length, "HSLM-B's spacing d, 2.5 m to 3.5 m, read from EN 1991-2:2003 Figure 6.14 for the span"),
+            }), &["n", "d"]),
         }), &[])
     ]});
     let measured = json!({"oneOf": [

@@ -13,10 +13,26 @@ pub fn run(a: &TrainsArgs) -> Result<i32, CliError> {
             for t in trains::groups().into_iter().chain(trains::library()) {
                 s.push_str(&format!("{:<12} {}  [{}]\n", t.id, t.description, t.source));
             }
+            s.push_str(&format!(
+                "{:<12} N point forces of 170 kN at a spacing d, N (10 to 20) and d (2.5 m to 3.5 m) read from Figure 6.14 by the designer and given in the design file: `{}`, for example `trains: [en-1991-2, {}]`  [{}]\n",
+                "hslm-b",
+                trains::hslm_b::DESIGN_FORM,
+                trains::hslm_b::EXAMPLE,
+                trains::hslm_b::SOURCE
+            ));
             s.push_str("\nmaglev-hsm also takes a size: maglev-hsm-S (S sections), maglev-hsm-SxN (N forces per section), maglev-hsm-S-distributed.\n");
             emit(None, &s)?;
         }
         Some(TrainsCommand::Show { name, format }) => {
+            if trains::normalize(name) == trains::required::HSLM_B {
+                return Err(CliError::Usage {
+                    message: "HSLM-B has no forces of its own: its N and d are read from EN 1991-2:2003 Figure 6.14 for the span".into(),
+                    hint: Some(format!(
+                        "give them in the design file, `{}` (N from 10 to 20, d from 2.5 m to 3.5 m): N forces of 170 kN, d apart",
+                        trains::hslm_b::DESIGN_FORM
+                    )),
+                });
+            }
             let t = trains::by_name(name).ok_or_else(|| CliError::Usage {
                 message: format!("unknown train `{name}`"),
                 hint: Some(format!(

@@ -252,6 +252,19 @@ pub struct RawTrain {
     pub car_mass: Option<S<Scalar>>,
     pub forces_per_car: Option<S<Scalar>>,
     pub forces: Option<S<Vec<S<RawForce>>>>,
+    /// HSLM-B of EN 1991-2:2003 6.4.6.1.1 with its N and d, read from Figure 6.14 by the
+    /// designer (`{hslm-b: {n: 10, d: 3.5 m}}`); alone, no other train field beside it.
+    #[serde(rename = "hslm-b")]
+    pub hslm_b: Option<S<RawHslmB>>,
+}
+
+/// `hslm-b: {n, d}`: the number of point forces N and their spacing d of HSLM-B, as the
+/// designer reads them from EN 1991-2:2003 Figure 6.14 for the span.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHslmB {
+    pub n: Option<S<Scalar>>,
+    pub d: Option<S<Scalar>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -8,11 +8,14 @@
 //! - `hslm-a`: the group of all ten;
 //! - `ave`, `ice-2`, `talgo-350`: real high-speed trains from published axle lists
 //!   ([`real`]), each with its source;
+//! - HSLM-B ([`hslm_b`]) is not a name: its N and d come from the design file
+//!   (`{hslm-b: {n: 10, d: 3.5 m}}`), read from EN 1991-2:2003 Figure 6.14 by the designer;
 //! - `maglev-hsm`: the maglev train, 5 sections of 4 forces each; `maglev-hsm-S` for S sections
 //!   (4 forces each), `maglev-hsm-SxN` for N forces per section, `maglev-hsm-S-distributed`
 //!   for the uniformly distributed load.
 
 pub mod hslm;
+pub mod hslm_b;
 pub mod maglev;
 pub mod real;
 pub mod required;
@@ -20,6 +23,7 @@ pub mod spacing;
 pub mod view;
 
 pub use hslm::{HSLM_A, HslmA, hslm_a, hslm_a_params};
+pub use hslm_b::HslmB;
 pub use maglev::{maglev_characteristic_lengths, maglev_hsm};
 pub use real::{REAL_TRAINS, RealTrain, real_train};
 pub use spacing::regular_spacings;
@@ -49,6 +53,12 @@ pub enum TrainError {
     },
     #[error("a train needs at least one force or patch")]
     Empty,
+    #[error("{what} must be {expected} (got {value})")]
+    OutOfRange {
+        what: &'static str,
+        expected: &'static str,
+        value: f64,
+    },
 }
 
 /// One entry of the library, for listing.
@@ -162,7 +172,7 @@ pub fn groups() -> Vec<TrainInfo> {
 }
 
 /// A name as the library compares it: trimmed, lower case, `_` and spaces read as `-`.
-pub(crate) fn normalize(name: &str) -> String {
+pub fn normalize(name: &str) -> String {
     name.trim()
         .to_ascii_lowercase()
         .chars()

@@ -13,9 +13,8 @@
 //! plus HSLM-B for complex structures with significant floor vibration modes, and, in addition,
 //! every real train the design names ([`RequiredTrains::with_real_trains`]). Note c of Table 6.4
 //! lets a simple span of 7 m or more use the single critical HSLM-A train of Annex E instead of
-//! all ten; that selection is not implemented, so all ten are required. HSLM-B is required where
-//! the table asks for it although the library cannot supply it yet (see `docs/method.md`), so a
-//! design that needs it cannot pass the follow-up check.
+//! all ten; that selection is not implemented, so all ten are required. HSLM-B is run with the N
+//! and d the designer reads from Figure 6.14 ([`super::hslm_b`]).
 
 use crate::codes::{CodeError, positive};
 
@@ -62,7 +61,7 @@ pub const TABLE_6_4: &str =
 /// Span below which a simple span takes HSLM-B instead of HSLM-A, m (Table 6.4).
 pub const HSLM_B_SPAN_LIMIT: f64 = 7.0;
 
-/// The library id of HSLM-B (not yet in the library).
+/// The id of HSLM-B (its N and d come from the design file, see [`super::hslm_b`]).
 pub const HSLM_B: &str = "hslm-b";
 
 fn hslm_a_ids() -> Vec<String> {

@@ -13,6 +13,7 @@ mod envelope;
 mod example_results;
 mod girder_row;
 mod hostile_input;
+mod hslm_b;
 mod measured_band;
 mod measurements;
 mod pipeline;

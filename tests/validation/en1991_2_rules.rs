@@ -1023,10 +1023,11 @@ fn train_selection_simple_span_of_seven_metres_or_more_needs_all_ten() {
     );
 }
 
-/// A simply supported 5 m span (< 7 m) requires HSLM-B alone, which the library does not
-/// hold: any design fails the check naming HSLM-B (here run with all ten HSLM-A trains, none
-/// of which counts), and `trains: en-1991-2` is refused as an input error at `trains` whose
-/// hint says what to do instead.
+/// A simply supported 5 m span (< 7 m) requires HSLM-B alone, whose N and d the designer reads
+/// from Figure 6.14: a design run with all ten HSLM-A trains (none of which counts) fails the
+/// check naming HSLM-B, with a hint saying how to give it; `trains: en-1991-2` without an
+/// `hslm-b` entry is refused as an input error at `trains` whose hint says where N and d go;
+/// with one, it runs HSLM-B alone (10 forces of 170 kN at 3.5 m) and passes.
 #[test]
 fn train_selection_simple_span_under_seven_metres_requires_hslm_b() {
     let deck = Deck {
@@ -1046,16 +1047,17 @@ fn train_selection_simple_span_under_seven_metres_requires_hslm_b() {
         f.detail
     );
     assert!(
-        f.detail.contains("not in the train library"),
+        f.detail
+            .contains("add `{hslm-b: {n: N, d: D}}` to `trains`"),
         "{}",
         f.detail
     );
 
-    let deck = Deck {
+    let refused = Deck {
         trains: "trains: en-1991-2",
         ..deck
     };
-    match parse_design("design.yaml", &deck.text()) {
+    match parse_design("design.yaml", &refused.text()) {
         Err(InputError::Invalid { errors, .. }) => {
             assert_eq!(errors.len(), 1, "{errors:?}");
             assert_eq!(errors[0].path, "trains");
@@ -1069,18 +1071,31 @@ fn train_selection_simple_span_under_seven_metres_requires_hslm_b() {
                 "{}",
                 errors[0].message
             );
+            let hint = errors[0].expected.as_deref().unwrap();
             assert!(
-                errors[0]
-                    .expected
-                    .as_deref()
-                    .unwrap()
-                    .contains("instead of `en-1991-2`"),
-                "{:?}",
-                errors[0].expected
+                hint.contains("`trains: [en-1991-2, {hslm-b: {n: N, d: D}}]`")
+                    && hint.contains("Figure 6.14")
+                    && hint.contains("L = 5 m"),
+                "{hint}"
             );
         }
         other => panic!("expected an input error at `trains`, got {other:?}"),
     }
+
+    let given = Deck {
+        trains: "trains: [en-1991-2, {hslm-b: {n: 10, d: 3.5 m}}]",
+        ..deck
+    };
+    let design = parse_design("design.yaml", &given.text()).unwrap();
+    assert_eq!(design.trains.len(), 1);
+    let b = &design.trains[0].load;
+    assert_eq!(b.name, "HSLM-B");
+    assert_eq!(b.forces.len(), 10);
+    assert!(b.forces.iter().all(|p| p.force == 170e3));
+    assert!((b.length() - 31.5).abs() < 1e-12, "{}", b.length());
+    let f = selection(&given);
+    assert_eq!(f.status, Status::Pass, "{}", f.detail);
+    assert_eq!(f.value, 0.0);
 }
 
 /// A real train the design runs joins the required set (real trains in addition): the detail

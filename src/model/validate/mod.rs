@@ -65,6 +65,7 @@ pub fn parse_design_with(
         locations: vec![],
         loader,
         table_6_4: None,
+        hslm_b_listed: false,
     };
     let design = v.design(raw);
     match design {
@@ -87,6 +88,9 @@ struct Validator<'a> {
     /// The structure and longest span (m) of the validated bridge, for `trains: en-1991-2`;
     /// None until the bridge is validated, or when it is invalid.
     table_6_4: Option<(Structure, f64)>,
+    /// Whether the `trains:` list holds an `hslm-b` entry, which gives `trains: en-1991-2` the
+    /// HSLM-B that Table 6.4 asks for on a simple span under 7 m.
+    hslm_b_listed: bool,
 }
 
 /// The range a positive quantity must lie in (see [`plausible_range`]).

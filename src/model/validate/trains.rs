@@ -2,6 +2,7 @@
 //! (`trains: en-1991-2`) and trains files named next to the design.
 
 use super::*;
+use crate::trains::hslm_b;
 
 impl Validator<'_> {
     pub(super) fn trains(
@@ -56,6 +57,9 @@ impl Validator<'_> {
                         );
                         return None;
                     }
+                    self.hslm_b_listed = list
+                        .iter()
+                        .any(|t| matches!(&t.value, ScalarOr::Map(m) if m.hslm_b.is_some()));
                     let mut out = vec![];
                     let mut ok = true;
                     for (i, t) in list.iter().enumerate() {
@@ -85,6 +89,25 @@ impl Validator<'_> {
                 if name.trim().eq_ignore_ascii_case(CODE_TRAINS) {
                     return self.code_trains(&t.referenced, path);
                 }
+                if crate::trains::normalize(&name) == required::HSLM_B {
+                    self.errors.push(
+                        path,
+                        &t.referenced,
+                        "HSLM-B has no N and d of its own: they are read from EN 1991-2:2003 \
+                         Figure 6.14 for the span",
+                        Some(format!(
+                            "`{}` with N a whole number from {} to {} and d from {} m to {} m, \
+                             for example `{}`",
+                            hslm_b::DESIGN_FORM,
+                            hslm_b::N_MIN,
+                            hslm_b::N_MAX,
+                            hslm_b::D_MIN,
+                            hslm_b::D_MAX,
+                            hslm_b::EXAMPLE
+                        )),
+                    );
+                    return None;
+                }
                 match super::library::resolve(&name) {
                     Some(list) => {
                         self.record(path, name, false);
@@ -113,7 +136,9 @@ impl Validator<'_> {
 
     /// `trains: en-1991-2`: the trains EN 1991-2:2003 Table 6.4 requires for the bridge as
     /// validated ([`crate::trains::required`]; one span simply supported, several continuous).
-    /// HSLM-B, required for a simple span under 7 m, is not in the library: an error there.
+    /// HSLM-B, required for a simple span under 7 m, takes its N and d from Figure 6.14, which
+    /// the designer reads: it comes from an `hslm-b` entry of the same list, and without one
+    /// `en-1991-2` is an error there whose hint says where N and d go.
     pub(super) fn code_trains(
         &mut self,
         at: &serde_saphyr::Location,
@@ -122,28 +147,175 @@ impl Validator<'_> {
         // An invalid bridge has its own errors; the set cannot be chosen without it.
         let (structure, span) = self.table_6_4?;
         let set = required::required_trains(structure, span).ok()?;
-        if set.ids.iter().any(|id| id == required::HSLM_B) {
+        let needs_b = set.ids.iter().any(|id| id == required::HSLM_B);
+        if needs_b && !self.hslm_b_listed {
             self.errors.push(
                 path,
                 at,
                 format!(
-                    "`{CODE_TRAINS}` asks for HSLM-B here ({}; {}), which is not in the train library",
+                    "`{CODE_TRAINS}` asks for HSLM-B here ({}; {}), whose N and d are read from \
+                     EN 1991-2:2003 Figure 6.14 for the span and are not given",
                     set.reason, set.clause
                 ),
                 Some(format!(
-                    "name the trains to run instead of `{CODE_TRAINS}` (a `train:` mapping, a \
-                     trains file or library trains); the `train_selection` check of the \
-                     `{CODE_TRAINS}` rules will report HSLM-B as not run"
+                    "give HSLM-B beside it, `trains: [{CODE_TRAINS}, {}]`, with N (a whole \
+                     number from {} to {}) and d ({} m to {} m) as Figure 6.14 reads them for \
+                     L = {} m; for example `{}`",
+                    hslm_b::DESIGN_FORM,
+                    hslm_b::N_MIN,
+                    hslm_b::N_MAX,
+                    hslm_b::D_MIN,
+                    hslm_b::D_MAX,
+                    format_sig(span, 6),
+                    hslm_b::EXAMPLE
                 )),
             );
             return None;
         }
         let mut out = vec![];
-        for id in &set.ids {
+        for id in set.ids.iter().filter(|id| *id != required::HSLM_B) {
             out.extend(super::library::resolve(id)?);
         }
-        self.record(path, format!("{CODE_TRAINS}: {}", set.reason), false);
+        let from_b = if needs_b {
+            " (HSLM-B from the `hslm-b` entry of this list)"
+        } else {
+            ""
+        };
+        self.record(
+            path,
+            format!("{CODE_TRAINS}: {}{from_b}", set.reason),
+            false,
+        );
         Some(out)
+    }
+
+    /// `hslm-b: {n, d}`: HSLM-B with the N and d the designer read from EN 1991-2:2003
+    /// Figure 6.14, refused outside the figure's ranges (N 10 to 20, d 2.5 m to 3.5 m).
+    fn hslm_b(
+        &mut self,
+        m: &RawTrain,
+        b: &S<RawHslmB>,
+        loc: &serde_saphyr::Location,
+        path: &str,
+    ) -> Option<TrainSpec> {
+        let at = format!("{path}.hslm-b");
+        let others = [
+            ("name", m.name.is_some()),
+            ("library", m.library.is_some()),
+            ("cars", m.cars.is_some()),
+            ("car_length", m.car_length.is_some()),
+            ("car_load", m.car_load.is_some()),
+            ("car_mass", m.car_mass.is_some()),
+            ("forces_per_car", m.forces_per_car.is_some()),
+            ("forces", m.forces.is_some()),
+        ];
+        if let Some((field, _)) = others.iter().find(|(_, given)| *given) {
+            self.errors.push(
+                format!("{path}.{field}"),
+                loc,
+                format!("`hslm-b` cannot be combined with `{field}`"),
+                Some(format!(
+                    "HSLM-B alone, its N and d read from Figure 6.14: `{}`, for example `{}`",
+                    hslm_b::DESIGN_FORM,
+                    hslm_b::EXAMPLE
+                )),
+            );
+            return None;
+        }
+        let figure = format!(
+            "read from EN 1991-2:2003 Figure 6.14 for the span (for example `{}`)",
+            hslm_b::EXAMPLE
+        );
+        let n = match &b.value.n {
+            None => {
+                self.errors.push(
+                    format!("{at}.n"),
+                    &b.referenced,
+                    "missing field `n`, HSLM-B's number of point forces N",
+                    Some(format!("N, a whole number from 10 to 20, {figure}")),
+                );
+                None
+            }
+            Some(s) => {
+                let n = match &s.value {
+                    Scalar::Number(x)
+                        if x.fract() == 0.0
+                            && *x >= hslm_b::N_MIN as f64
+                            && *x <= hslm_b::N_MAX as f64 =>
+                    {
+                        Some(*x as usize)
+                    }
+                    _ => None,
+                };
+                self.locations.push((
+                    format!("{at}.n"),
+                    s.referenced.line(),
+                    s.referenced.column(),
+                ));
+                match n {
+                    Some(n) => self.record(&format!("{at}.n"), n.to_string(), false),
+                    None => self.errors.push(
+                        format!("{at}.n"),
+                        &s.referenced,
+                        format!(
+                            "`{}` is outside Figure 6.14's range of N (a whole number from {} to {})",
+                            crate::sanitize::excerpt(&s.value.to_string(), 40),
+                            hslm_b::N_MIN,
+                            hslm_b::N_MAX
+                        ),
+                        Some(format!("N, a whole number from 10 to 20, {figure}")),
+                    ),
+                }
+                n
+            }
+        };
+        let d = match &b.value.d {
+            None => {
+                self.errors.push(
+                    format!("{at}.d"),
+                    &b.referenced,
+                    "missing field `d`, HSLM-B's spacing of the point forces",
+                    Some(format!("d, from 2.5 m to 3.5 m, {figure}")),
+                );
+                None
+            }
+            Some(s) => self
+                .quantity(s, &format!("{at}.d"), Dimension::Length)
+                .and_then(|d| match hslm_b::HslmB::new(hslm_b::N_MIN, d) {
+                    Ok(_) => Some(d),
+                    Err(_) => {
+                        self.errors.push(
+                            format!("{at}.d"),
+                            &s.referenced,
+                            format!(
+                                "`{}` is outside Figure 6.14's range of d (2.5 m to 3.5 m, \
+                                 bounds included)",
+                                crate::sanitize::excerpt(&s.value.to_string(), 40)
+                            ),
+                            Some(format!("d, from 2.5 m to 3.5 m, {figure}")),
+                        );
+                        None
+                    }
+                }),
+        };
+        let t = hslm_b::HslmB::new(n?, d?).ok()?;
+        let load = t.train();
+        Some(TrainSpec {
+            description: format!(
+                "HSLM-B ({}): N = {} point forces of 170 kN at d = {} m, {}; {} forces, {} kN, {} m",
+                hslm_b::SOURCE,
+                t.n,
+                format_sig(t.d, 6),
+                hslm_b::DESIGNER_READING,
+                load.forces.len(),
+                format_sig(t.total_force() / 1e3, 5),
+                format_sig(t.length(), 5)
+            ),
+            load,
+            characteristic_lengths: t.characteristic_lengths(),
+            // A train of point forces, like the other universal trains: no load per length.
+            uniform_load: None,
+        })
     }
 
     /// The trains of a trains file, validated as `train:` mappings; errors inside it are
@@ -193,6 +365,7 @@ impl Validator<'_> {
             locations: vec![],
             loader: None,
             table_6_4: None,
+            hslm_b_listed: false,
         };
         let mut out = vec![];
         for (i, t) in list.iter().enumerate() {
@@ -221,6 +394,9 @@ impl Validator<'_> {
         loc: &serde_saphyr::Location,
         path: &str,
     ) -> Option<TrainSpec> {
+        if let Some(b) = &m.hslm_b {
+            return self.hslm_b(m, b, loc, path);
+        }
         let name = match &m.name {
             Some(n) => self.text(
                 n,

@@ -436,9 +436,14 @@ pub(super) fn train_selection(design: &Design) -> Measure {
         format!("all {} required trains were run", set.ids.len())
     } else {
         let hint = if absent.iter().any(|id| id == required::HSLM_B) {
-            "; HSLM-B is not in the train library yet, so this set cannot be run"
+            format!(
+                "; HSLM-B runs with its N and d read from EN 1991-2:2003 Figure 6.14: add `{}` \
+                 to `trains` (for example `{}`)",
+                trains::hslm_b::DESIGN_FORM,
+                trains::hslm_b::EXAMPLE
+            )
         } else {
-            ""
+            String::new()
         };
         format!(
             "{} of {} required trains not run: {}{hint}",
