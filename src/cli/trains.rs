@@ -11,10 +11,10 @@ pub fn run(a: &TrainsArgs) -> Result<i32, CliError> {
         None | Some(TrainsCommand::List) => {
             let mut s = String::new();
             for t in trains::groups().into_iter().chain(trains::library()) {
-                s.push_str(&format!("{:<12} {}  [{}]\n", t.id, t.description, t.source));
+                s.push_str(&format!("{:<17} {}  [{}]\n", t.id, t.description, t.source));
             }
             s.push_str(&format!(
-                "{:<12} N point forces of 170 kN at a spacing d, N (10 to 20) and d (2.5 m to 3.5 m) read from Figure 6.14 by the designer and given in the design file: `{}`, for example `trains: [en-1991-2, {}]`  [{}]\n",
+                "{:<17} N point forces of 170 kN at a spacing d, N (10 to 20) and d (2.5 m to 3.5 m) read from Figure 6.14 by the designer and given in the design file: `{}`, for example `trains: [en-1991-2, {}]`  [{}]\n",
                 "hslm-b",
                 trains::hslm_b::DESIGN_FORM,
                 trains::hslm_b::EXAMPLE,

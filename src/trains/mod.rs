@@ -354,7 +354,8 @@ mod tests {
     #[test]
     fn library_ids_are_unique_and_resolve() {
         let lib = library();
-        assert_eq!(lib.len(), 14);
+        // HSLM-A1 ..= A10, seven real trains, the maglev train.
+        assert_eq!(lib.len(), 18);
         for (i, a) in lib.iter().enumerate() {
             assert!(lib[i + 1..].iter().all(|b| b.id != a.id));
             assert!(by_name(a.id).is_some(), "{} does not resolve", a.id);

@@ -1120,6 +1120,28 @@ fn train_selection_adds_the_real_trains_the_design_runs() {
     assert!(f.detail.contains("ICE-2"), "{}", f.detail);
 }
 
+/// A real train whose title is not its id ("ICE 3 / Velaro E (AVE S103)" for `ice-3`) is
+/// required and matched by its id: the ten HSLM-A plus ICE 3 pass, and the detail names it
+/// as ICE-3.
+#[test]
+fn train_selection_matches_a_real_train_by_its_id_whatever_its_title() {
+    let deck = Deck {
+        trains: "trains: [en-1991-2, ice-3]",
+        design: "300 km/h",
+        sweep: FAST,
+        ..Deck::default()
+    };
+    let design = parse_design("design.yaml", &deck.text()).unwrap();
+    assert_eq!(design.trains[10].load.name, "ICE 3 / Velaro E (AVE S103)");
+    let f = selection(&deck);
+    assert_eq!(f.status, Status::Pass, "{}", f.detail);
+    assert!(
+        f.detail.contains("all 11 required trains were run") && f.detail.contains("ICE-3"),
+        "{}",
+        f.detail
+    );
+}
+
 /// The shipped `en-1991-2` rule set reports the train selection.
 #[test]
 fn the_shipped_rule_set_checks_the_train_selection() {

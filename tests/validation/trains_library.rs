@@ -58,7 +58,7 @@ fn resolve_single_and_group() {
     let one = resolve("hslm-a2").unwrap();
     assert_eq!(one.len(), 1);
     assert_eq!(one[0].id, "hslm-a2");
-    assert!(resolve("ice-3").is_none());
+    assert!(resolve("thalys").is_none());
 }
 
 #[test]

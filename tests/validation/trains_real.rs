@@ -9,11 +9,24 @@
 //!   `python_modules/actions/railway_traffic/IAPF_rail_load_models.py`, commit
 //!   `02e597dddc9b7fecd3c01f9541c04dc17ba1762b` (lists of [offset, N]).
 //!
-//! Only one public list was found for each train, so no list is checked against a second one;
-//! the checks here are the counts, totals and lengths summed by hand from those lists, a few
+//! - ICE 3 / Velaro E (AVE S103) and Shinkansen series 300: the vehicle models of TTB-2D
+//!   (D. Cantero, NTNU), repository `DanielCanteroNTNU/TTB-2D`, commit
+//!   `ebb0721dd9a7f4473d167b3f3d847b787aea79f1`: `TrainProp_AVE_S103_ICE3_Velaro_E_C1.m`,
+//!   `_C2367.m`, `_C45.m`, `_C8.m` (after Goicolea 2014) with the 8-car composition of
+//!   `A01_Train.m`, and `TrainProp_ShinkansenS300.m` (after Wu and Yang 2003), one car, sixteen
+//!   of which make the train. Each car: body mass m_b, two bogies of m_g, four wheelsets of m_w,
+//!   bogie centres L apart, wheelbase b, `Le` from a bogie centre to the coupling; an axle
+//!   carries m_b / 4 + m_g / 2 + m_w (centred bodies), times g = 9.81 m/s^2;
+//! - EN 1991-2:2003 Annex D, fatigue traffic types 3 and 4 (high-speed passenger trains): KTH's
+//!   BeamStat_rail, repository `addeKTH/BeamStat_rail`, `trains.js`, commit
+//!   `8b19cdacd0fb1ff5604726cad2396a9d5e1d74cd` (`FT3`, `FT4`: front overhang, axle spacings,
+//!   rear overhang and axle loads in kN per vehicle).
+//!
+//! Only one citable list was found for each train, so no list is checked against a second one;
+//! the checks here are the counts, totals and lengths summed by hand from those sources, a few
 //! axles read off them, and each declared regular length against the distances that repeat in
 //! the list (`regular_spacings`). Tolerances: 1e-9 m for offsets and lengths, 1e-6 kN for totals
-//! (sums of a few dozen decimals given to 0.01 m and 0.1 kN).
+//! (sums of a few dozen decimals given to 0.001 m and 0.0001 kN).
 //!
 //! Table 6.4 (EN 1991-2:2003, application of HSLM-A and HSLM-B): simple spans under 7 m take
 //! HSLM-B, simple spans of 7 m or more and continuous or complex structures HSLM-A1 to A10,
@@ -25,7 +38,7 @@ use guideway::trains::{TrainView, by_name, info, library, real_train, regular_sp
 /// (id, axles, total kN, first to last axle m, [(axle number, offset m, load kN)]).
 type Expected = (&'static str, usize, f64, f64, [(usize, f64, f64); 3]);
 
-const EXPECTED: [Expected; 3] = [
+const EXPECTED: [Expected; 7] = [
     // AVE: 2 units x 26 axles, 2 x 4214.6 = 8429.2 kN (see `ave_total_by_hand`); last axle
     // 393.31 m.
     (
@@ -51,6 +64,64 @@ const EXPECTED: [Expected; 3] = [
         6800.0,
         356.05,
         [(1, 0.0, 170.0), (6, 28.10, 170.0), (21, 181.60, 170.0)],
+    ),
+    // ICE 3 (TTB-2D): cars 1, 2, 3, 6, 7, 8 of 47800 + 2 x 3500 + 4 x 1800 = 62000 kg, cars 4
+    // and 5 of 41200 + 7000 + 7200 = 55400 kg: 6 x 62000 + 2 x 55400 = 482800 kg, x 9.81 =
+    // 4736.268 kN on 8 x 4 = 32 axles. Car pitch 3.7 + 17.375 + 3.7 = 24.775 m; first to last
+    // axle 7 x 24.775 + 17.375 + 2.5 = 193.3 m. Axle loads: (47800 / 4 + 3500 / 2 + 1800) x 9.81
+    // = 15500 x 9.81 = 152.055 kN; car 4: (41200 / 4 + 1750 + 1800) x 9.81 = 135.8685 kN, its
+    // first axle at 3 x 24.775 = 74.325 m.
+    (
+        "ice-3",
+        32,
+        4736.268,
+        193.3,
+        [
+            (1, 0.0, 152.055),
+            (13, 74.325, 135.8685),
+            (32, 193.3, 152.055),
+        ],
+    ),
+    // Shinkansen 300 (TTB-2D): a car of 41750 + 2 x 3040 + 4 x 1780 = 54950 kg, sixteen cars
+    // 879200 kg, x 9.81 = 8624.952 kN on 64 axles of (41750 / 4 + 3040 / 2 + 1780) x 9.81 =
+    // 134.764875 kN. Car pitch 3.75 + 17.5 + 3.75 = 25 m; first to last axle 15 x 25 + 17.5 +
+    // 2.5 = 395 m; the second car's first axle at 25 m.
+    (
+        "shinkansen-300",
+        64,
+        8624.952,
+        395.0,
+        [
+            (3, 17.5, 134.764875),
+            (5, 25.0, 134.764875),
+            (64, 395.0, 134.764875),
+        ],
+    ),
+    // Annex D type 3 (BeamStat_rail FT3): power cars of 4 x 200 kN, 13 coaches of 4 x 150 kN:
+    // 8 x 200 + 52 x 150 = 9400 kN on 60 axles. Power car 4.7 + 3 + 8.46 + 3 + 2.0 = 21.16 m,
+    // coach 26.4 m; the rear power car's last axle 21.16 + 13 x 26.4 + 2.0 + 3 + 8.46 + 3 =
+    // 380.82 m from the front, the first axle at 4.7 m: 376.12 m. The first coach axle at
+    // 21.16 + 2.45 - 4.7 = 18.91 m, the rear power car's first at 21.16 + 343.2 + 2.0 - 4.7 =
+    // 361.66 m.
+    (
+        "en-fatigue-type-3",
+        60,
+        9400.0,
+        376.12,
+        [(4, 14.46, 200.0), (5, 18.91, 150.0), (57, 361.66, 200.0)],
+    ),
+    // Annex D type 4 (BeamStat_rail FT4): 30 axles of 170 kN = 5100 kN. Power car 3.5 + 3 + 11
+    // + 3 + 1.65 = 22.15 m, end trailers 1.65 + 3 + 15.7 + 1.5 = 21.85 m, eight trailers of
+    // 1.5 + 15.7 + 1.5 = 18.7 m: 2 x 22.15 + 2 x 21.85 + 8 x 18.7 = 237.6 m over the ends, the
+    // first and last axles 3.5 m inside them: 230.6 m. The end trailer's own bogie at 22.15 +
+    // 1.65 - 3.5 = 20.3 m, the first shared bogie's axles at 22.15 + 21.85 - 1.5 - 3.5 = 39.0 m
+    // and 42.0 m.
+    (
+        "en-fatigue-type-4",
+        30,
+        5100.0,
+        230.6,
+        [(5, 20.3, 170.0), (7, 39.0, 170.0), (8, 42.0, 170.0)],
     ),
 ];
 
@@ -98,7 +169,15 @@ fn ave_total_by_hand() {
 
 #[test]
 fn declared_regular_lengths_repeat_in_the_axle_lists() {
-    for id in ["ave", "ice-2", "talgo-350"] {
+    for id in [
+        "ave",
+        "ice-2",
+        "talgo-350",
+        "ice-3",
+        "shinkansen-300",
+        "en-fatigue-type-3",
+        "en-fatigue-type-4",
+    ] {
         let t = by_name(id).unwrap();
         assert!(!t.characteristic_lengths.is_empty(), "{id}");
         let found = regular_spacings(&t.train, 3);
@@ -175,4 +254,55 @@ fn missing_trains_are_named() {
         .chain(["ice 2".to_string()])
         .collect();
     assert!(r.missing(run.iter().map(String::as_str)).is_empty());
+}
+
+/// Annex D type 3's coach as read here (2.45 m from the coach end to the first axle, 2.5 m
+/// wheelbase) against BeamStat_rail's order of the same chain (2.5 m end, 2.45 m wheelbase),
+/// which would put every coach axle 0.05 m off (the first coach axle at 21.16 + 2.5 - 4.7 =
+/// 18.96 m, not 18.91 m). The reading follows the ICE 2 list of IAPF (via `xcfem/xc`, the
+/// library's `ice-2`), whose 26.4 m coaches type 3 stands for: a 2.5 m wheelbase and
+/// 2 x 2.45 = 4.9 m between the axles either side of a coupling.
+#[test]
+fn annex_d_type_3_coaches_follow_the_ice_2_wheelbase() {
+    let t3 = real_train("en-fatigue-type-3").unwrap();
+    let ice2 = real_train("ice-2").unwrap();
+    // ICE 2: axles 7 and 8 (40.81, 45.71 m) either side of the first trailer coupling, axles 5
+    // and 6 (19.31, 21.81 m) one bogie.
+    assert!((ice2.axles[8].0 - ice2.axles[7].0 - 4.9).abs() < 1e-9);
+    assert!((ice2.axles[5].0 - ice2.axles[4].0 - 2.5).abs() < 1e-9);
+    // Type 3, coaches 1 and 2: axles 5 to 12.
+    let x: Vec<f64> = t3.axles[4..12].iter().map(|a| a.0).collect();
+    assert!((x[0] - 18.91).abs() < 1e-9, "{x:?}");
+    assert!((x[1] - x[0] - 2.5).abs() < 1e-9, "wheelbase: {x:?}");
+    assert!((x[2] - x[1] - 16.5).abs() < 1e-9, "{x:?}");
+    assert!(
+        (x[4] - x[3] - 4.9).abs() < 1e-9,
+        "across the coupling: {x:?}"
+    );
+    assert!((x[4] - x[0] - 26.4).abs() < 1e-9, "coach length: {x:?}");
+}
+
+/// The TTB-2D cars as strung: ICE 3 bogies 17.375 m apart with a 2.5 m wheelbase and 7.4 m
+/// (2 x 3.7 m) between bogie centres across a coupling; the sixteen Shinkansen cars identical,
+/// 25 m apart.
+#[test]
+fn ttb_2d_cars_keep_their_bogie_geometry() {
+    let ice3 = real_train("ice-3").unwrap();
+    for car in ice3.axles.chunks(4) {
+        let x: Vec<f64> = car.iter().map(|a| a.0).collect();
+        assert!((x[1] - x[0] - 2.5).abs() < 1e-9 && (x[3] - x[2] - 2.5).abs() < 1e-9);
+        assert!((x[2] - x[0] - 17.375).abs() < 1e-9, "{x:?}");
+    }
+    for w in ice3.axles.chunks(4).collect::<Vec<_>>().windows(2) {
+        let rear = 0.5 * (w[0][2].0 + w[0][3].0);
+        let front = 0.5 * (w[1][0].0 + w[1][1].0);
+        assert!((front - rear - 7.4).abs() < 1e-9, "{rear} -> {front}");
+    }
+    let s300 = real_train("shinkansen-300").unwrap();
+    let first = &s300.axles[..4];
+    for (k, car) in s300.axles.chunks(4).enumerate() {
+        for (a, b) in car.iter().zip(first) {
+            assert!((a.0 - b.0 - 25.0 * k as f64).abs() < 1e-9 && a.1 == b.1);
+        }
+    }
 }

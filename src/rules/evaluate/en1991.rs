@@ -413,16 +413,24 @@ pub(super) fn train_selection(design: &Design) -> Measure {
     let Ok(set) = required::required_trains(structure, l) else {
         return missing("bridge.spans", "trains", true);
     };
-    let run: Vec<&str> = design.trains.iter().map(|t| t.load.name.as_str()).collect();
+    // A real train of the library runs under its title ("ICE 3 / Velaro E (AVE S103)"); it is
+    // matched, required and named by its library id ("ice-3").
+    let real_id = |n: &str| {
+        let id = trains::normalize(n);
+        trains::REAL_TRAINS
+            .iter()
+            .find(|r| r.id == id || trains::normalize(r.title) == id)
+            .map(|r| r.id)
+    };
+    let run: Vec<&str> = design
+        .trains
+        .iter()
+        .map(|t| real_id(&t.load.name).unwrap_or(t.load.name.as_str()))
+        .collect();
     let real: Vec<&str> = run
         .iter()
         .copied()
-        .filter(|n| {
-            let id = trains::normalize(n);
-            trains::REAL_TRAINS
-                .iter()
-                .any(|r| r.id == id || trains::normalize(r.title) == id)
-        })
+        .filter(|n| real_id(n).is_some())
         .collect();
     let set = set.with_real_trains(real);
     let absent = set.missing(run.iter().copied());
