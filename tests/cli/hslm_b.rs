@@ -170,3 +170,39 @@ fn n_and_d_outside_figure_6_14_are_located_input_errors() {
         );
     }
 }
+
+/// A bare `hslm-b` names no train (it has no N and d of its own): refused at its entry with
+/// the form that gives them; `trains show hslm-b` says the same; `guideway trains` lists how
+/// to give HSLM-B, with its source.
+#[test]
+fn a_bare_hslm_b_name_says_how_to_give_n_and_d() {
+    let out = run(&short_span("[hslm-b]"), &["check"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("short.yaml:8:") && err.contains("trains[0]: "),
+        "{err}"
+    );
+    assert!(err.contains("{hslm-b: {n: N, d: D}}"), "{err}");
+
+    let show = guideway(&["trains", "show", "hslm-b"]);
+    assert_eq!(show.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&show.stderr);
+    assert!(
+        err.contains("Figure 6.14") && err.contains("{hslm-b: {n: N, d: D}}"),
+        "{err}"
+    );
+
+    let list = guideway(&["trains"]);
+    assert_eq!(list.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&list.stdout);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("hslm-b "))
+        .expect("guideway trains lists HSLM-B");
+    assert!(
+        line.contains("read from Figure 6.14 by the designer")
+            && line.contains("EN 1991-2:2003 6.4.6.1.1"),
+        "{line}"
+    );
+}

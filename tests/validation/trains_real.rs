@@ -306,3 +306,28 @@ fn ttb_2d_cars_keep_their_bogie_geometry() {
         }
     }
 }
+
+/// `guideway trains` lists every real train of the library with its source, as
+/// `library()` gives them (the listing prints id, description and source on one line).
+#[test]
+fn the_new_trains_are_listed_with_their_sources() {
+    for (id, source) in [
+        ("ice-3", "DanielCanteroNTNU/TTB-2D"),
+        ("shinkansen-300", "TrainProp_ShinkansenS300.m"),
+        ("en-fatigue-type-3", "addeKTH/BeamStat_rail"),
+        (
+            "en-fatigue-type-4",
+            "8b19cdacd0fb1ff5604726cad2396a9d5e1d74cd",
+        ),
+    ] {
+        let t = info(id).unwrap_or_else(|| panic!("{id} is not listed"));
+        assert!(t.source.contains(source), "{id}: {}", t.source);
+        assert!(t.description.contains("regular length"), "{id}");
+    }
+    assert!(
+        info("ice-3")
+            .unwrap()
+            .source
+            .contains("ebb0721dd9a7f4473d167b3f3d847b787aea79f1")
+    );
+}
