@@ -1,9 +1,11 @@
-//! Real high-speed trains whose axle lists are published, as data: each train's axles (offset
-//! behind the first axle, m; static axle load, kN), its source, and the regular lengths that
-//! drive its resonances. Pure data and its conversion to a [`LoadTrain`]: no files, no printing.
+//! Real high-speed trains, and the high-speed trains of EN 1991-2 Annex D, whose axles can be
+//! taken from a published source, as data: each train's axles (offset behind the first axle, m;
+//! static axle load, kN), its source, and the regular lengths that drive its resonances. Pure
+//! data and its conversion to a [`LoadTrain`]: no files, no printing.
 //!
-//! The lists are carried over from public repositories as numbers only, each named with its
-//! repository, path and commit in [`RealTrain::source`]:
+//! The lists are carried over from public repositories as numbers only (axle tables, or the car
+//! geometry and masses of a vehicle model), each named with its repository, path and commit in
+//! [`RealTrain::source`]:
 //!
 //! - `ave`: the AVE (TGV-type articulated train, two coupled units of 200.15 m), CALDINTAV
 //!   (Universidad Politécnica de Madrid), `caldintav/trains/ave.def`;
