@@ -8,10 +8,12 @@
 use crate::support::guideway;
 
 /// A 5 m simple span (< 7 m: HSLM-B alone, Table 6.4) checked against the shipped EN rules,
-/// with `trains` as given. Two speeds up to 1.2 × the design speed (EN 1991-2:2003 6.4.6.2(1)) suffice: EN-TRAINS reads no sweep.
+/// with `trains` as given. The sweep covers the range every check reads, from 40 m/s
+/// (EN 1991-2:2003 6.4.6.2(3)) to 1.2 × the design speed (6.4.6.2(1)), coarsely: EN-TRAINS
+/// reads no sweep.
 fn short_span(trains: &str) -> String {
     format!(
-        "bridge:\n  spans: [5 m]\n  mass: 15 t/m\n  f1: 20 Hz\n  damping: 1 %\n  type: prestressed_concrete\n  track: ballasted\ntrains: {trains}\nspeeds:\n  design: 300 km/h\n  sweep: {{from: 350 km/h, to: 360 km/h, step: 10 km/h}}\nrules: en-1991-2\n"
+        "bridge:\n  spans: [5 m]\n  mass: 15 t/m\n  f1: 20 Hz\n  damping: 1 %\n  type: prestressed_concrete\n  track: ballasted\ntrains: {trains}\nspeeds:\n  design: 300 km/h\n  sweep: {{from: 144 km/h, to: 360 km/h, step: 54 km/h}}\nrules: en-1991-2\n"
     )
 }
 

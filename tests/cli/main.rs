@@ -17,3 +17,4 @@ mod hslm_b;
 mod measured_band;
 mod measurements;
 mod pipeline;
+mod quoted_numbers;
