@@ -676,8 +676,10 @@ fn extend_sweeps(design: &Design, a: &mut Analysis, extra: &[f64]) -> Result<(),
 /// minimum of a quantity of `quantities`, [`PEAK_SUBDIVISIONS`] - 1 new speeds on each side
 /// between it and its neighbours, unless both neighbours are already as close as the finest
 /// round makes them (a peak the named points' refinement already refined). The new speeds are
-/// evaluated at the named points and along the deck and merged into the analysis
-/// ([`DeckEnvelope::merge`]: the envelope over all the speeds, as one run over them gives).
+/// evaluated at the named points and along the deck, the deck from the envelope found so far
+/// (so that only what could beat it is evaluated, [`deck::deck_envelope_beyond`]), and merged
+/// into the analysis ([`DeckEnvelope::merge`]: the envelope over all the speeds, as one run
+/// over them gives).
 /// The deck's moments, shears and accelerations peak at speeds and positions the named points
 /// do not see (the moment over an inner support of a continuous beam), so without this a
 /// check of the deck depends on the sweep's step.
@@ -732,7 +734,8 @@ pub fn refine_deck(
         }
         progress.start(extra.len() * design.trains.len());
         extend_sweeps(design, a, &extra)?;
-        let more = deck::deck_envelope(design, &a.modes, &extra, envelope, progress)?;
+        let more =
+            deck::deck_envelope_beyond(design, &a.modes, &extra, envelope, Some(&deck), progress)?;
         deck = deck.merge(more);
     }
     Ok(deck)

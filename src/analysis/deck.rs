@@ -267,15 +267,32 @@ fn deck_outputs(positions: &[f64], supports: &[f64]) -> Vec<Output> {
     outputs
 }
 
-/// The envelope along the deck of `design` over `speeds` (m/s) for every train of the design,
-/// with the given modes, keeping per speed the quantities of `envelope.per_speed` (and, with
-/// `envelope.bounds`, evaluating only what could change the result: the same envelope; see
-/// [`dynamics::sweep_envelope`]). Calls `progress.tick()` once per speed and train.
+/// The envelope along the deck of `design` over `speeds` (m/s, ascending) for every train of
+/// the design, with the given modes, keeping per speed the quantities of `envelope.per_speed`
+/// (and, with `envelope.bounds`, evaluating only what could change the result: the same
+/// envelope; see [`dynamics::sweep_envelope`]). Calls `progress.tick()` once per speed and
+/// train.
 pub fn deck_envelope(
     design: &Design,
     modes: &Modes,
     speeds: &[f64],
     envelope: &dynamics::EnvelopeOptions,
+    progress: &dyn Progress,
+) -> Result<DeckEnvelope, AnalysisError> {
+    deck_envelope_beyond(design, modes, speeds, envelope, None, progress)
+}
+
+/// [`deck_envelope`] over more speeds than `earlier`, the envelope of the same design and
+/// modes over other speeds, kept as `envelope` keeps it: the envelope along the deck over both
+/// sets of speeds (as [`DeckEnvelope::merge`] of the two gives it) and the per-speed entries
+/// of `speeds`, where (with `envelope.bounds`) nothing that cannot beat `earlier` is
+/// evaluated ([`dynamics::sweep_envelope_trains`]). The refinement in speed runs on this.
+pub fn deck_envelope_beyond(
+    design: &Design,
+    modes: &Modes,
+    speeds: &[f64],
+    envelope: &dynamics::EnvelopeOptions,
+    earlier: Option<&DeckEnvelope>,
     progress: &dyn Progress,
 ) -> Result<DeckEnvelope, AnalysisError> {
     let beam = &design.bridge.beam;
@@ -284,6 +301,37 @@ pub fn deck_envelope(
     let supports = beam.supports();
     let outputs = deck_outputs(&positions, &supports);
     let trains: Vec<&dynamics::LoadTrain> = design.trains.iter().map(|t| &t.load).collect();
+    let extremes: Vec<[dynamics::TrainExtreme; 2]>;
+    let peaks: Vec<(f64, QuantityPeaks)>;
+    let earlier = match earlier {
+        Some(e) => {
+            let train_extreme = |x: &OutputExtreme| dynamics::TrainExtreme {
+                extreme: dynamics::SweepExtreme {
+                    value: x.value,
+                    speed: x.speed,
+                    time: x.time,
+                    head: x.head,
+                },
+                train: x.train,
+            };
+            extremes = e
+                .series
+                .iter()
+                .flat_map(|s| &s.points)
+                .map(|p| [train_extreme(&p.max), train_extreme(&p.min)])
+                .collect();
+            peaks = e
+                .per_speed
+                .iter()
+                .flat_map(|s| s.trains.iter().flatten().map(|q| (s.speed, *q)))
+                .collect();
+            Some(dynamics::Earlier {
+                extremes: &extremes,
+                peaks: &peaks,
+            })
+        }
+        None => None,
+    };
     let env = dynamics::sweep_envelope_trains(
         beam,
         modes,
@@ -293,6 +341,7 @@ pub fn deck_envelope(
         speeds,
         &design.solver,
         envelope,
+        earlier,
         &|| progress.tick(),
     )?;
     let per_speed: Vec<DeckSpeed> = speeds

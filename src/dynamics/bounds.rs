@@ -9,7 +9,7 @@
 //!   value(t) <= max_s r(s) + sum_n |c_n| max_t |x_n(t)|,   value(t) >= min_s r(s) - (the same sum),
 //!
 //! where max_t runs over every instant the kernel evaluates (the steps, the corners where a
-//! force enters or leaves the beam, the jump events; [`ModalPeaks`]) and max_s over every head
+//! force enters or leaves the beam, the jump events; [`super::kernel::ModalPeaks`]) and max_s over every head
 //! position ([`StaticRange`], once per train, whatever the speed). The modal pass alone gives
 //! the peaks, at a fraction of the cost of the rows. An output whose upper bound lies below the
 //! maximum already found for it at another speed, and whose lower bound lies above the minimum,
@@ -27,13 +27,15 @@
 //! per-speed extremes are read only as peaks over ranges of speeds (a check's speeds up to
 //! its lowest speed up to k × the design speed, [`EnvelopeOptions::per_speed_ranges`]), a speed and train whose bounds
 //! cannot reach the peak found so far in its range keeps no per-speed entry, so most speeds
-//! need no evaluation at all. Pure computation; never prints, never reads files.
+//! need no evaluation at all. An envelope over more speeds can start from one over other
+//! speeds ([`Earlier`]: the refinement in speed adds speeds to an envelope already found), and
+//! then evaluates only what could beat it. Pure computation; never prints, never reads files.
 
 use super::error::AnalysisError;
-use super::kernel::{ModalPeaks, Prepared};
+use super::kernel::Prepared;
 use super::options::SolverOptions;
 use super::output::{Extremes, Quantity, SweepExtreme};
-use super::response::{EnvelopeOptions, SpeedPeaks, TrainExtreme, speed_peaks};
+use super::response::{EnvelopeOptions, QuantityPeaks, SpeedPeaks, TrainExtreme, speed_peaks};
 use super::speeds::SpeedRange;
 use rayon::prelude::*;
 
@@ -97,21 +99,31 @@ pub(crate) struct Carry {
     pub ranges: Vec<Vec<f64>>,
 }
 
-/// One extreme found: the value's case, its train and its speed index.
+/// An envelope over other speeds of the same outputs and trains, which an envelope over more
+/// speeds starts from ([`super::response::sweep_envelope_trains`]): per output its maximum and
+/// minimum over those speeds and every train, and every per-speed extreme it kept (speed m/s,
+/// per train and quantity).
+#[derive(Debug, Clone, Copy)]
+pub struct Earlier<'a> {
+    pub extremes: &'a [[TrainExtreme; 2]],
+    pub peaks: &'a [(f64, QuantityPeaks)],
+}
+
+/// One extreme found: the value's case (its speed among it) and its train.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Found {
     pub at: SweepExtreme,
     pub train: usize,
-    pub speed: usize,
 }
 
 impl Found {
-    /// Whether a value bounded by `bound` at train `train`, speed index `speed` could replace
-    /// `self` as the maximum (`max`) or the minimum: beat it, or tie it and come first.
-    fn reachable(&self, bound: f64, train: usize, speed: usize, max: bool) -> bool {
+    /// Whether a value bounded by `bound` at train `train` and speed `speed` (m/s) could
+    /// replace `self` as the maximum (`max`) or the minimum: beat it, or tie it and come first
+    /// (the earlier train, then the lower speed, keeps a tie).
+    fn reachable(&self, bound: f64, train: usize, speed: f64, max: bool) -> bool {
         let (a, b) = (bound, self.at.value);
         let beyond = if max { a > b } else { a < b };
-        beyond || (a == b && (train, speed) < (self.train, self.speed))
+        beyond || (a == b && (train, speed) < (self.train, self.at.speed))
     }
 }
 
@@ -120,6 +132,41 @@ impl Carry {
         Carry {
             best: vec![None; outputs],
             ranges: vec![vec![0.0; ranges]; kept],
+        }
+    }
+
+    /// What an envelope over other speeds found ([`Earlier`]), for an envelope over more
+    /// speeds to beat, kept as `envelope` keeps it: the same as the trains of that envelope
+    /// had been swept over these speeds too.
+    pub(crate) fn earlier(earlier: &Earlier<'_>, envelope: &EnvelopeOptions) -> Self {
+        let ranges = envelope.per_speed_ranges.as_deref().unwrap_or(&[]);
+        let found = |e: &TrainExtreme| Found {
+            at: e.extreme,
+            train: e.train,
+        };
+        Carry {
+            best: earlier
+                .extremes
+                .iter()
+                .map(|[max, min]| Some([found(max), found(min)]))
+                .collect(),
+            ranges: envelope
+                .per_speed
+                .iter()
+                .map(|q| {
+                    ranges
+                        .iter()
+                        .map(|range| {
+                            earlier
+                                .peaks
+                                .iter()
+                                .filter(|(v, p)| p.quantity == *q && range.contains(*v))
+                                .map(|(_, p)| p.peak().value.abs())
+                                .fold(0.0, f64::max)
+                        })
+                        .collect()
+                })
+                .collect(),
         }
     }
 
@@ -170,21 +217,28 @@ pub(crate) fn envelope(
     carry: &mut Carry,
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<SpeedPeaks>, AnalysisError> {
-    // The modal pass of every speed: its peaks, hence every output's bounds.
-    let passes: Vec<(f64, usize, ModalPeaks)> = speeds
+    // The modal pass of every speed: its peaks, hence every output's bounds (the peaks are
+    // not kept).
+    let ranges = prep.static_ranges();
+    let passes: Vec<(f64, usize, Vec<Bound>)> = speeds
         .par_iter()
         .map(|&v| {
             let (dt, steps) = prep.steps(v, options)?;
-            Ok((dt, steps, prep.modal_peaks(v, dt, steps)))
+            let peaks = prep.modal_peaks(v, dt, steps);
+            Ok((dt, steps, prep.output_bounds(&ranges, &peaks)))
         })
         .collect::<Result<_, AnalysisError>>()?;
-    let ranges = prep.static_ranges();
-    let bounds: Vec<Vec<Bound>> = passes
-        .par_iter()
-        .map(|(_, _, p)| prep.output_bounds(&ranges, p))
-        .collect();
+    let (passes, bounds): (Vec<(f64, usize)>, Vec<Vec<Bound>>) = passes
+        .into_iter()
+        .map(|(dt, steps, b)| ((dt, steps), b))
+        .unzip();
     let order = strongest_first(&bounds, prep.outputs.len());
     let groups = groups(prep, &envelope.per_speed);
+    // Each group's place in `envelope.per_speed`, where `carry.ranges` keeps its peaks.
+    let slots: Vec<usize> = groups
+        .iter()
+        .map(|(q, _)| envelope.per_speed.iter().position(|p| p == q).unwrap_or(0))
+        .collect();
     let ranges = envelope.per_speed_ranges.as_deref();
     let mut peaks: Vec<Option<SpeedPeaks>> = vec![None; speeds.len()];
     let batch = 2 * rayon::current_num_threads().max(1);
@@ -193,7 +247,7 @@ pub(crate) fn envelope(
         let results: Vec<(usize, Vec<Option<Extremes>>, SpeedPeaks)> = chunk
             .par_iter()
             .map(|&i| {
-                let (dt, steps, _) = passes[i];
+                let (dt, steps) = passes[i];
                 // The quantities this speed must give its per-speed extremes of.
                 let wanted: Vec<bool> = (0..groups.len())
                     .map(|q| match ranges {
@@ -201,7 +255,7 @@ pub(crate) fn envelope(
                         Some(ranges) => needed_in_ranges(
                             speeds[i],
                             ranges,
-                            &seen.ranges[q],
+                            &seen.ranges[slots[q]],
                             groups[q].1.iter().map(|&k| bounds[i][k]),
                         ),
                     })
@@ -211,7 +265,7 @@ pub(crate) fn envelope(
                     dt,
                     steps,
                 };
-                let here = (train, i);
+                let here = (train, speeds[i]);
                 let (extremes, p) =
                     evaluate(prep, at, here, &bounds[i], &seen.best, &groups, &wanted);
                 done();
@@ -224,18 +278,17 @@ pub(crate) fn envelope(
                 let found = |x| Found {
                     at: SweepExtreme::at(speeds[i], x),
                     train,
-                    speed: i,
                 };
                 let (max, min) = (found(&e.max), found(&e.min));
                 carry.best[k] = Some(match carry.best[k] {
                     None => [max, min],
                     Some([m, n]) => [
-                        if m.reachable(max.at.value, train, i, true) {
+                        if m.reachable(max.at.value, train, speeds[i], true) {
                             max
                         } else {
                             m
                         },
-                        if n.reachable(min.at.value, train, i, false) {
+                        if n.reachable(min.at.value, train, speeds[i], false) {
                             min
                         } else {
                             n
@@ -251,7 +304,7 @@ pub(crate) fn envelope(
                     let magnitude = entry.peak().value.abs();
                     for (r, range) in ranges.iter().enumerate() {
                         if range.contains(speeds[i]) {
-                            let b = &mut carry.ranges[q][r];
+                            let b = &mut carry.ranges[slots[q]][r];
                             *b = b.max(magnitude);
                         }
                     }
@@ -326,14 +379,14 @@ struct Speed {
     steps: usize,
 }
 
-/// One speed (train `train`, speed index `speed`): the outputs that could change the envelope
+/// One speed (train `train`, speed `speed` m/s): the outputs that could change the envelope
 /// stored so far (`stored`, from other speeds and trains) or this speed's extremes over the outputs of each quantity of `groups`
 /// that is `wanted`, evaluated; their extremes (`None` for those left out) and the speed's
 /// [`SpeedPeaks`] over the wanted quantities.
 fn evaluate(
     prep: &Prepared,
     at: Speed,
-    (train, speed): (usize, usize),
+    (train, speed): (usize, f64),
     bounds: &[Bound],
     stored: &[Option<[Found; 2]>],
     groups: &[(Quantity, Vec<usize>)],

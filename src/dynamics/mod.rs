@@ -34,6 +34,7 @@ pub mod statics;
 mod table;
 
 pub use beam::{Beam, Span};
+pub use bounds::Earlier;
 pub use derived::{Derived, alpha, critical_speed, eta};
 pub use error::AnalysisError;
 pub use loads::{LoadTrain, Patch, PointForce};

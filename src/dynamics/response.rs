@@ -602,7 +602,16 @@ pub struct TrainsEnvelope {
 /// `envelope.bounds` each train's outputs are evaluated only where they could change the
 /// envelope of the trains before it and its own (the same result as evaluating every output of
 /// every train at every speed, to the bit; [`super::bounds`]). Only one train's tables are held
-/// at a time. Calls `done` once per speed and train.
+/// at a time. Calls `done` once per speed and train. `speeds` ascend; on a tie the earlier
+/// train, then the lower speed, keeps an extreme.
+///
+/// With `earlier`, the envelope of the same outputs and trains over other speeds (with
+/// `envelope.bounds` only), the result's extremes are those over both sets of speeds, and
+/// whatever cannot beat what `earlier` holds is not evaluated: an output whose bound lies
+/// within its earlier extremes, and under [`EnvelopeOptions::per_speed_ranges`] a per-speed
+/// entry whose bound cannot reach the peak `earlier` found in its ranges (which then keeps no
+/// entry, as such a speed of a single sweep over both sets keeps none). The per-speed entries
+/// are this call's speeds only.
 #[allow(clippy::too_many_arguments)]
 pub fn sweep_envelope_trains(
     beam: &Beam,
@@ -613,6 +622,7 @@ pub fn sweep_envelope_trains(
     speeds: &[f64],
     options: &SolverOptions,
     envelope: &EnvelopeOptions,
+    earlier: Option<super::bounds::Earlier<'_>>,
     done: &(dyn Fn() + Sync),
 ) -> Result<TrainsEnvelope, AnalysisError> {
     let mut statics = vec![];
@@ -620,7 +630,12 @@ pub fn sweep_envelope_trains(
     let extremes = if envelope.bounds {
         let ranges = envelope.per_speed_ranges.as_ref().map_or(0, Vec::len);
         let kept = envelope.per_speed.len();
-        let mut carry = super::bounds::Carry::new(outputs.len(), kept, ranges);
+        let mut carry = match &earlier {
+            Some(e) if e.extremes.len() == outputs.len() => {
+                super::bounds::Carry::earlier(e, envelope)
+            }
+            _ => super::bounds::Carry::new(outputs.len(), kept, ranges),
+        };
         for (t, train) in trains.iter().enumerate() {
             let prep = prepare_sweep(beam, modes, damping, train, outputs, speeds, options)?;
             let per =

@@ -14,11 +14,14 @@
 //! 4 to 8 forces, swept around the train's first resonance v = f1 d. Each case also runs as a
 //! check reads the deck (per-speed accelerations only as peaks over ranges of speeds, one of
 //! them starting above the sweep's first speed), where
-//! the envelope and every range's peak must be the full ones. Three random designs
+//! the envelope and every range's peak must be the full ones, and continued: the envelope over
+//! half the speeds carried on over the other half, as the refinement in speed does it
+//! (`deck_envelope_beyond`, which evaluates only what can beat the first half's envelope),
+//! must give the full envelope and peaks too. Three random designs
 //! run in `cargo test`; `cargo test --test validation deck_bounds -- --ignored` runs twenty
 //! more. Tolerance: none (bit-for-bit).
 
-use guideway::analysis::deck::deck_envelope;
+use guideway::analysis::deck::{deck_envelope, deck_envelope_beyond};
 use guideway::analysis::{self, DeckEnvelope};
 use guideway::dynamics::{EnvelopeOptions, Quantity, SpeedRange};
 use guideway::model::Design;
@@ -99,6 +102,88 @@ fn assert_same_as_a_check_reads_it(
     }
 }
 
+/// The envelope over some speeds continued over the others, as the refinement in speed runs
+/// it (`deck_envelope_beyond`: what cannot beat the earlier envelope is not evaluated), merged
+/// with the earlier one, against the envelope over all the speeds at once: the same series,
+/// the same entry at every speed with every quantity kept per speed, and the same peak over
+/// every range of speeds as a check reads the deck (where speeds that cannot give a peak keep
+/// no entry). The speeds are split every other one and, with `halves`, once more as a low
+/// half and a high half.
+fn assert_same_beyond(
+    name: &str,
+    design: &Design,
+    modes: &guideway::dynamics::Modes,
+    speeds: &[f64],
+    full: &DeckEnvelope,
+    halves: bool,
+) {
+    let (lo, hi) = (speeds[0], speeds[speeds.len() - 1]);
+    let at = |f: f64| lo + f * (hi - lo);
+    let ranges: Vec<SpeedRange> = [(0.0, 0.5), (0.0, 1.0), (0.25, 0.75)]
+        .iter()
+        .map(|&(a, b)| SpeedRange {
+            from: at(a),
+            to: at(b),
+        })
+        .collect();
+    let every = EnvelopeOptions {
+        per_speed: EVERY.to_vec(),
+        per_speed_ranges: None,
+        bounds: true,
+    };
+    let checked = EnvelopeOptions {
+        per_speed: vec![Quantity::Acceleration],
+        per_speed_ranges: Some(ranges.clone()),
+        bounds: true,
+    };
+    let half = speeds.len() / 2;
+    let splits: [(Vec<f64>, Vec<f64>); 2] = [
+        (
+            speeds.iter().step_by(2).copied().collect(),
+            speeds.iter().skip(1).step_by(2).copied().collect(),
+        ),
+        (speeds[..half].to_vec(), speeds[half..].to_vec()),
+    ];
+    for (first, rest) in splits.iter().take(if halves { 2 } else { 1 }) {
+        if rest.is_empty() {
+            continue;
+        }
+        for options in [&every, &checked] {
+            let earlier = deck_envelope(design, modes, first, options, &()).expect("earlier");
+            let beyond = deck_envelope_beyond(design, modes, rest, options, Some(&earlier), &())
+                .expect("beyond");
+            let merged = earlier.merge(beyond);
+            assert!(merged.series == full.series, "{name}: series continued");
+            if options.per_speed_ranges.is_none() {
+                assert_eq!(merged.per_speed.len(), full.per_speed.len(), "{name}");
+                for (m, f) in merged.per_speed.iter().zip(&full.per_speed) {
+                    assert_eq!(m, f, "{name}: continued, at {} km/h", f.speed * 3.6);
+                }
+            }
+            for range in &ranges {
+                let idx: Vec<usize> = (0..speeds.len())
+                    .filter(|&i| range.contains(speeds[i]))
+                    .collect();
+                let peak = |d: &DeckEnvelope| {
+                    let mine: Vec<usize> = (0..d.per_speed.len())
+                        .filter(|&i| range.contains(d.per_speed[i].speed))
+                        .collect();
+                    d.peak_over(Quantity::Acceleration, &mine)
+                        .map(|p| (p.value, p.x, p.speed, p.time, p.head, p.train))
+                };
+                assert_eq!(
+                    peak(&merged),
+                    full.peak_over(Quantity::Acceleration, &idx)
+                        .map(|p| (p.value, p.x, p.speed, p.time, p.head, p.train)),
+                    "{name}: continued, the peak acceleration from {} to {} km/h",
+                    range.from * 3.6,
+                    range.to * 3.6
+                );
+            }
+        }
+    }
+}
+
 fn assert_same(name: &str, [bounded, full]: &[DeckEnvelope; 2]) {
     assert_eq!(bounded.positions, full.positions, "{name}");
     for (b, f) in bounded.series.iter().zip(&full.series) {
@@ -148,6 +233,7 @@ fn the_bounded_deck_envelope_is_the_full_one_on_every_example() {
         let pair = both(design, &a.modes, &speeds);
         assert_same(&name, &pair);
         assert_same_as_a_check_reads_it(&name, design, &a.modes, &speeds, &pair[1]);
+        assert_same_beyond(&name, design, &a.modes, &speeds, &pair[1], false);
     }
 }
 
@@ -228,6 +314,7 @@ fn random_case(seed: u64) {
     let pair = both(&design, &a.modes, &a.speeds);
     assert_same(&text, &pair);
     assert_same_as_a_check_reads_it(&text, &design, &a.modes, &a.speeds, &pair[1]);
+    assert_same_beyond(&text, &design, &a.modes, &a.speeds, &pair[1], true);
 }
 
 #[test]
