@@ -279,6 +279,26 @@ impl HermiteField {
         }
     }
 
+    /// [`HermiteField::value`] at x, for a run of ascending x: `hint` is the element of the
+    /// previous x of the run (0 to start) and is moved to x's, walking forward instead of
+    /// bisecting; the same element as [`HermiteField::element`] finds, so the same value to
+    /// the bit.
+    pub fn value_from(&self, hint: &mut usize, x: f64) -> f64 {
+        let n = self.nodes.len();
+        if n < 2 || !(x >= self.nodes[0] && x <= self.nodes[n - 1]) {
+            return 0.0;
+        }
+        let mut e = (*hint).min(n - 2);
+        if self.nodes[e] > x {
+            e = 0;
+        }
+        while e + 2 < n && self.nodes[e + 1] <= x {
+            e += 1;
+        }
+        *hint = e;
+        self.value_in(e, x)
+    }
+
     /// Field value at x known to lie in element e (from [`HermiteField::element`] of a field
     /// on the same nodes).
     pub fn value_in(&self, e: usize, x: f64) -> f64 {
@@ -380,6 +400,36 @@ impl HermiteField {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Walking forward through a run of ascending x gives the bits of bisecting for each x: at
+    /// nodes (a node shared by two elements, the last node), inside elements, off the mesh on
+    /// both sides, on a mesh with a zero-length element (a field that jumps there), and after
+    /// a step back (the walk starts again).
+    #[test]
+    fn a_walk_through_ascending_x_gives_the_values_of_bisection() {
+        let nodes = vec![0.0, 0.7, 1.1, 1.1, 2.0, 3.5];
+        let ends: Vec<[f64; 4]> = (0..nodes.len() - 1)
+            .map(|e| {
+                let e = e as f64;
+                [1.0 + e, 0.3 * e - 0.5, -0.4 * e, 2.0 - e]
+            })
+            .collect();
+        let field = HermiteField::from_ends(nodes.clone(), ends);
+        let mut xs: Vec<f64> = (-10..=45).map(|k| k as f64 * 0.0875).collect();
+        xs.extend(nodes.iter().copied());
+        xs.sort_by(f64::total_cmp);
+        let mut hint = 0;
+        for &x in &xs {
+            assert_eq!(
+                field.value_from(&mut hint, x).to_bits(),
+                field.value(x).to_bits(),
+                "x = {x}"
+            );
+        }
+        let mut hint = 4;
+        assert_eq!(field.value_from(&mut hint, 0.35), field.value(0.35));
+        assert_eq!(hint, 0);
+    }
 
     #[test]
     fn hermite_field_reproduces_a_cubic_and_its_integral() {

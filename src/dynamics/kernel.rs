@@ -1598,17 +1598,20 @@ impl Prepared {
                 prev_s = s;
             }
             if let Some(p) = peaks.as_deref_mut() {
+                // Each mode's largest magnitudes over the chunk in locals, with no branch, so
+                // the loop vectorises; a maximum does not depend on the order it is taken in.
                 for (m, (z, acc)) in chunk.z.iter().zip(&chunk.acc).enumerate() {
+                    let (mut top_z, mut top_acc, mut finite) =
+                        (p.vectors[m], p.accelerations[m], true);
                     for t in 0..n {
                         let (a, b) = (z[t].abs(), acc[t].abs());
-                        p.finite &= a.is_finite() && b.is_finite();
-                        p.vectors[m] = if a > p.vectors[m] { a } else { p.vectors[m] };
-                        p.accelerations[m] = if b > p.accelerations[m] {
-                            b
-                        } else {
-                            p.accelerations[m]
-                        };
+                        finite &= a.is_finite() & b.is_finite();
+                        top_z = if a > top_z { a } else { top_z };
+                        top_acc = if b > top_acc { b } else { top_acc };
                     }
+                    p.finite &= finite;
+                    p.vectors[m] = top_z;
+                    p.accelerations[m] = top_acc;
                 }
             }
             let values = &mut values[..n];

@@ -8,7 +8,7 @@
 use super::beam::Beam;
 use super::error::AnalysisError;
 use super::hermite::{HermiteField, Mesh};
-use super::loads::LoadTrain;
+use super::loads::{LoadTrain, PointForce};
 use super::output::{Output, Quantity, StaticExtreme, StaticExtremes};
 use nalgebra::{Cholesky, DVector, Dyn};
 
@@ -357,13 +357,53 @@ pub fn static_value_udl(
 
 /// Static deflection at the point of `line` with the train's head at `head` (m).
 pub(crate) fn train_deflection(line: &HermiteField, train: &LoadTrain, head: f64, len: f64) -> f64 {
+    train_deflection_of(line, train, forces_ascend(train), head, len)
+}
+
+/// Whether the train's point forces come in ascending order of offset (as the constructors
+/// and the train library give them): then the forces on a beam at any head position are one
+/// run of the list ([`on_beam`]).
+pub(crate) fn forces_ascend(train: &LoadTrain) -> bool {
+    train.forces.is_sorted_by(|a, b| a.offset <= b.offset)
+}
+
+/// The run of `forces` (ascending in offset) on a beam of length `len` (m) with the head at
+/// `head` (m): those with 0 <= head - offset <= len, found by bisection with that very test,
+/// so the run holds exactly the forces the test admits, in list order.
+pub(crate) fn on_beam(forces: &[PointForce], head: f64, len: f64) -> std::ops::Range<usize> {
+    let start = forces.partition_point(|p| head - p.offset > len);
+    let end = start + forces[start..].partition_point(|p| head - p.offset >= 0.0);
+    start..end
+}
+
+/// [`train_deflection`] with `ascending` = [`forces_ascend`] of the train known: where the
+/// forces ascend, only those on the beam are visited, in list order, so the sum is the same
+/// to the bit.
+pub(crate) fn train_deflection_of(
+    line: &HermiteField,
+    train: &LoadTrain,
+    ascending: bool,
+    head: f64,
+    len: f64,
+) -> f64 {
+    let forces = if ascending {
+        &train.forces[on_beam(&train.forces, head, len)]
+    } else {
+        &train.forces[..]
+    };
     let mut w = 0.0;
-    for p in &train.forces {
+    for p in forces {
         let x = head - p.offset;
         if (0.0..=len).contains(&x) {
             w += p.force * line.value(x);
         }
     }
+    with_patches(line, train, head, w)
+}
+
+/// `w` plus the deflection at the point of `line` under each of the train's patches with the
+/// head at `head` (m), added in list order (the patches' part of [`train_deflection`]).
+pub(crate) fn with_patches(line: &HermiteField, train: &LoadTrain, head: f64, mut w: f64) -> f64 {
     for p in &train.patches {
         let (front, back) = (head - p.offset, head - p.offset - p.length);
         w += p.intensity * line.integral(back, front);
@@ -507,7 +547,8 @@ pub(crate) fn crawl_extremes(line: &HermiteField, train: &LoadTrain, len: f64) -
     cuts.retain(|s| (0.0..=end).contains(s));
     cuts.sort_by(f64::total_cmp);
     cuts.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * end);
-    let w = |s: f64| train_deflection(line, train, s, len);
+    let ascending = forces_ascend(train);
+    let w = |s: f64| train_deflection_of(line, train, ascending, s, len);
     let mut samples: Vec<(f64, f64)> = Vec::with_capacity(cuts.len() * (SAMPLES_PER_PIECE + 1));
     for piece in cuts.windows(2) {
         let (a, b) = (piece[0], piece[1]);

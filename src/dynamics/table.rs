@@ -5,7 +5,7 @@
 use super::hermite::{Break, HermiteField};
 use super::loads::LoadTrain;
 use super::modes::Modes;
-use super::statics::train_deflection;
+use super::statics::{forces_ascend, train_deflection_of, with_patches};
 use rayon::prelude::*;
 
 /// Modes are processed in blocks of this many lanes so the step loop vectorises.
@@ -136,14 +136,27 @@ impl LoadTable {
 
 /// The point forces' part S(s) = sum_i F_i sum_m [s - o_i past xi_m] (J_m + K_m (s - o_i -
 /// xi_m)) of the breaks (jumps J_m, kinks K_m) of a line (see [`correction_table`]) with the
-/// head at s (m), at the same side of a node as the line itself in [`train_deflection`] (the
+/// head at s (m), at the same side of a node as the line itself in [`super::statics::train_deflection`] (the
 /// value from the right, at the last node from the left). A force keeps its steps and ramps
 /// after it leaves the beam: the line minus them is then continuous with a continuous slope
 /// (a shear line jumps by +1 at its section and falls back to zero continuously), and the step
 /// loop drops both terms once the head is past the table.
-pub(crate) fn force_steps(breaks: &[Break], train: &LoadTrain, s: f64) -> f64 {
+///
+/// `ascending` is [`forces_ascend`] of the train: then the forces that have reached no break
+/// yet (a tail of the list) are not visited; the others are summed in list order, so the sum
+/// is the same to the bit.
+pub(crate) fn force_steps(breaks: &[Break], train: &LoadTrain, ascending: bool, s: f64) -> f64 {
+    let Some(first) = breaks.iter().map(|b| b.at).reduce(f64::min) else {
+        return 0.0;
+    };
+    let forces = if ascending {
+        // Every term needs x >= b.at for some break, so x >= the first break.
+        &train.forces[..train.forces.partition_point(|p| s - p.offset >= first)]
+    } else {
+        &train.forces[..]
+    };
     let mut sum = 0.0;
-    for p in &train.forces {
+    for p in forces {
         let x = s - p.offset;
         for b in breaks {
             if (b.last && x > b.at) || (!b.last && x >= b.at) {
@@ -172,6 +185,86 @@ pub(crate) fn force_steps(breaks: &[Break], train: &LoadTrain, s: f64) -> f64 {
 /// `breaks[r]` due to point forces ([`force_steps`]) is left out of the table, which stays
 /// smooth, and the step loop adds it exactly at every step while the head is on the table
 /// (past it both vanish: every force has left).
+/// One line's column of [`correction_table`]: at each row j (head at s = j `spacing`, m) the
+/// static value [`super::statics::train_deflection`] less [`force_steps`]. Where the forces
+/// ascend in offset, each force is taken over the rows where it is on the beam, its element
+/// walked forward rather than bisected ([`HermiteField::value_from`]); every row still sums
+/// its forces in list order from 0, then its patches, so each value is the same to the bit.
+fn correction_column(
+    line: &HermiteField,
+    breaks: &[Break],
+    train: &LoadTrain,
+    ascending: bool,
+    rows: usize,
+    spacing: f64,
+    len: f64,
+) -> Vec<f64> {
+    let head = |j: usize| j as f64 * spacing;
+    let mut w = vec![0.0; rows];
+    if ascending {
+        for p in &train.forces {
+            // The first row at or after the force's entry (x = s - offset >= 0), found from an
+            // estimate and then by the test itself.
+            let mut j = ((p.offset / spacing).floor().max(0.0) as usize).min(rows);
+            while j > 0 && head(j - 1) - p.offset >= 0.0 {
+                j -= 1;
+            }
+            let mut hint = 0;
+            while j < rows {
+                let x = head(j) - p.offset;
+                if x > len {
+                    break;
+                }
+                if x >= 0.0 {
+                    w[j] += p.force * line.value_from(&mut hint, x);
+                }
+                j += 1;
+            }
+        }
+        for (j, v) in w.iter_mut().enumerate() {
+            *v = with_patches(line, train, head(j), *v);
+        }
+    } else {
+        for (j, v) in w.iter_mut().enumerate() {
+            *v = train_deflection_of(line, train, false, head(j), len);
+        }
+    }
+    // Lines that only jump (a shear, a reaction) add a constant F J per force past a jump, so
+    // rows with the same forces past each jump have the same sum: it is formed again only
+    // where that changes.
+    let jumps_only = ascending && breaks.iter().all(|b| b.kink == 0.0);
+    let past = |s: f64| -> Vec<usize> {
+        breaks
+            .iter()
+            .map(|b| {
+                train.forces.partition_point(|p| {
+                    let x = s - p.offset;
+                    (b.last && x > b.at) || (!b.last && x >= b.at)
+                })
+            })
+            .collect()
+    };
+    let mut last: Option<(Vec<usize>, f64)> = None;
+    for (j, v) in w.iter_mut().enumerate() {
+        let s = head(j);
+        let steps = if jumps_only {
+            let now = past(s);
+            match &last {
+                Some((before, sum)) if *before == now => *sum,
+                _ => {
+                    let sum = force_steps(breaks, train, ascending, s);
+                    last = Some((now, sum));
+                    sum
+                }
+            }
+        } else {
+            force_steps(breaks, train, ascending, s)
+        };
+        *v -= steps;
+    }
+    w
+}
+
 pub(crate) fn correction_table(
     table: &LoadTable,
     lines: &[HermiteField],
@@ -183,16 +276,112 @@ pub(crate) fn correction_table(
     if np == 0 {
         return Vec::new();
     }
-    let mut values = vec![0.0; (table.rows + 2) * np];
-    values[..table.rows * np]
-        .par_chunks_mut(np)
-        .enumerate()
-        .for_each(|(j, row)| {
-            let s = j as f64 * table.spacing;
-            for (p, out) in row.iter_mut().enumerate() {
-                *out =
-                    train_deflection(&lines[p], train, s, len) - force_steps(&breaks[p], train, s);
+    let ascending = forces_ascend(train);
+    let rows = table.rows;
+    let mut values = vec![0.0; (rows + 2) * np];
+    // A few lines at a time, each line's column in parallel, then stored row by row: the
+    // extra memory is a few columns, not a second table.
+    let group = 4 * rayon::current_num_threads().max(1);
+    for (g, chunk) in lines.chunks(group).enumerate() {
+        let columns: Vec<Vec<f64>> = chunk
+            .par_iter()
+            .enumerate()
+            .map(|(i, line)| {
+                let p = g * group + i;
+                correction_column(line, &breaks[p], train, ascending, rows, table.spacing, len)
+            })
+            .collect();
+        for (i, column) in columns.iter().enumerate() {
+            let p = g * group + i;
+            for (j, v) in column.iter().enumerate() {
+                values[j * np + p] = *v;
             }
-        });
+        }
+    }
     values
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::statics::{influence_lines, train_deflection_of};
+    use crate::dynamics::{Beam, ModeSelection, Patch, Quantity, Span, compute_modes};
+
+    /// The correction table, formed a column at a time with each force taken over the rows
+    /// where it is on the beam, its steps formed again only where they change, is the plain
+    /// formula (at every row, every force's static value, then the patches, less every force's
+    /// steps) to the bit: for lines that jump (shears, reactions), kink (moments) or neither
+    /// (deflection, rotation), on a two-span beam, under forces in ascending order of offset,
+    /// the same forces in another order (the plain path) and forces with a patch.
+    #[test]
+    fn the_correction_table_is_the_plain_formula_to_the_bit() {
+        let span = |length| Span {
+            length,
+            ei: 6e10,
+            mass: 15e3,
+        };
+        let beam = Beam {
+            spans: vec![span(20.0), span(30.0)],
+        };
+        let len = beam.length();
+        let modes = compute_modes(&beam, &ModeSelection::Count(3)).unwrap();
+        let sections = [
+            (Quantity::BendingMoment, 7.5),
+            (Quantity::BendingMoment, 20.0),
+            (Quantity::BendingMoment, 31.0),
+            (Quantity::Shear, 7.5),
+            (Quantity::Shear, 20.0),
+            (Quantity::Reaction, 0.0),
+            (Quantity::Reaction, 20.0),
+            (Quantity::Reaction, 50.0),
+            (Quantity::Deflection, 10.0),
+            (Quantity::Rotation, 0.0),
+        ];
+        let lines: Vec<HermiteField> = sections
+            .iter()
+            .flat_map(|&(q, x)| influence_lines(&beam, q, x).unwrap())
+            .map(|(line, _)| line)
+            .collect();
+        let breaks: Vec<Vec<Break>> = lines.iter().map(HermiteField::breaks).collect();
+        assert!(breaks.iter().any(|b| b.iter().any(|b| b.kink != 0.0)));
+        assert!(
+            breaks
+                .iter()
+                .any(|b| !b.is_empty() && b.iter().all(|b| b.kink == 0.0))
+        );
+        let ascending = LoadTrain::cars("t", 4, 18.7, 610e3, 4);
+        let mut shuffled = ascending.clone();
+        shuffled.forces.swap(0, 5);
+        shuffled.forces.swap(3, 11);
+        let mut patched = ascending.clone();
+        patched.patches.push(Patch {
+            offset: 6.0,
+            length: 9.5,
+            intensity: 25e3,
+        });
+        for (name, train) in [
+            ("ascending", &ascending),
+            ("shuffled", &shuffled),
+            ("patched", &patched),
+        ] {
+            assert_eq!(forces_ascend(train), name != "shuffled");
+            let table = LoadTable::new(&modes, modes.len(), train, 0.037);
+            let got = correction_table(&table, &lines, &breaks, train, len);
+            let np = lines.len();
+            assert_eq!(got.len(), (table.rows + 2) * np);
+            for j in 0..table.rows {
+                let s = j as f64 * table.spacing;
+                for p in 0..np {
+                    let plain = train_deflection_of(&lines[p], train, false, s, len)
+                        - force_steps(&breaks[p], train, false, s);
+                    assert_eq!(
+                        got[j * np + p].to_bits(),
+                        plain.to_bits(),
+                        "{name}: line {p} at s = {s} m"
+                    );
+                }
+            }
+            assert!(got[table.rows * np..].iter().all(|&v| v == 0.0));
+        }
+    }
 }
