@@ -42,7 +42,7 @@ checks:
     kind: first_frequency_limits
     required: false
   - code: EN-DEFL
-    title: "Vertical deflection under Φ3 × α LM71 against L/600"
+    title: "Vertical deflection under Φ3 × α (LM71, and SW/0 on a continuous beam) against L/600"
     clause: "EN 1990:2002/A1:2005 A2.4.4.2.3(1) (L/600 under LM71, and SW/0 for continuous beams, × Φ and α; EN 1991-2:2003 6.4.5.2, Table 6.2)"
     source: "L/600 with the classified loads × Φ as quoted from DS/EN 1990/A1 Annex A2 at http://www.icdas.dk/viewpage.php?page_id=269"
     kind: lm71_deflection_ratio

@@ -14,6 +14,7 @@ mod example_results;
 mod girder_row;
 mod hostile_input;
 mod hslm_b;
+mod job_designs;
 mod measured_band;
 mod measurements;
 mod pipeline;
