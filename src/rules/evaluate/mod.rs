@@ -673,16 +673,19 @@ fn governing_at(design: &Design, a: &Analysis, i: usize, j: usize, t: usize) -> 
     }
 }
 
-/// The first lines of the working of a sweep-based check: the speeds it reads and where it is
-/// governed (train, point, speed).
+/// What a sweep-based check reads at each of its speeds, as its range line says it.
+const OVER_POINTS: &str = "every train and evaluation point";
+
+/// The first lines of the working of a sweep-based check: the speeds it reads (at `over`, what
+/// it reads them at: [`OVER_POINTS`] unless it reads the deck too) and where it is governed
+/// (train, point, speed).
 fn sweep_lines(
     design: &Design,
     a: &Analysis,
     range: &CheckRange,
     idx: &[usize],
-    i: usize,
-    j: usize,
-    t: usize,
+    (i, j, t): (usize, usize, usize),
+    over: &str,
 ) -> Vec<WorkingLine> {
     let p = &design.points[j];
     let mut where_ = format!("{} (x = {}), span {}", p.label, q(p.x, "m"), p.span + 1);
@@ -690,7 +693,7 @@ fn sweep_lines(
         where_ = format!("{}, {where_}", a.trains[t].name);
     }
     vec![
-        range_line(design, range, idx.len(), "every train and evaluation point"),
+        range_line(design, range, idx.len(), over),
         WorkingLine::new(
             "governing case",
             "the worst over those speeds, trains and points",

@@ -6,8 +6,8 @@
 //! result.
 
 use super::{
-    CheckRange, Governing, Measure, WorkingLine, governing_at, q, q_limit, speeds_in_range,
-    sweep_lines, worst,
+    CheckRange, Governing, Measure, OVER_POINTS, WorkingLine, governing_at, q, q_limit,
+    speeds_in_range, sweep_lines, worst,
 };
 use crate::analysis::Analysis;
 use crate::dynamics::Quantity;
@@ -29,7 +29,7 @@ pub(super) fn max_dynamic_deflection_ratio(
     });
     let span_l = spans[design.points[j].span].length;
     let w = a.trains[t].sweep.speeds[i].points[j].max_deflection;
-    let mut working = sweep_lines(design, a, range, &idx, i, j, t);
+    let mut working = sweep_lines(design, a, range, &idx, (i, j, t), OVER_POINTS);
     working.push(WorkingLine::new(
         "peak dynamic deflection",
         "max |w(x, t)| over the passage",
@@ -68,7 +68,7 @@ pub(super) fn max_daf(design: &Design, a: &Analysis, limit: f64, range: &CheckRa
     let kmh = |x: f64| format_sig(ms_to_kmh(x), 4);
     let idx = speeds_in_range(&a.speeds, range);
     let (daf, i, j, t) = worst(a, &idx, design.points.len(), |p, _| p.daf);
-    let mut working = sweep_lines(design, a, range, &idx, i, j, t);
+    let mut working = sweep_lines(design, a, range, &idx, (i, j, t), OVER_POINTS);
     working.extend(super::daf_lines(a, i, j, t, daf));
     working.push(WorkingLine::new(
         "limit",
@@ -117,11 +117,16 @@ pub(super) fn peak_acceleration(
     idx: &[usize],
 ) -> PeakAcceleration {
     let (named, i, j, t) = worst(a, idx, design.points.len(), |p, _| p.max_acceleration);
-    let mut working = sweep_lines(design, a, range, idx, i, j, t);
     let deck = a
         .deck
         .as_ref()
         .and_then(|d| d.peak_over(Quantity::Acceleration, idx));
+    // The range line names what is read over: the deck's positions beside the named points.
+    let over = match deck {
+        Some(_) => "every train, evaluation point and deck position",
+        None => OVER_POINTS,
+    };
+    let mut working = sweep_lines(design, a, range, idx, (i, j, t), over);
     let Some(d) = deck else {
         return PeakAcceleration {
             value: named,
@@ -144,11 +149,6 @@ pub(super) fn peak_acceleration(
         }
     };
     let p = &design.points[j];
-    // The range line names what is read over: the deck's positions beside the named points.
-    working[0].formula = working[0].formula.replace(
-        "every train and evaluation point",
-        "every train, evaluation point and deck position",
-    );
     if deck_governs {
         working[1] = WorkingLine::new(
             "governing case",
