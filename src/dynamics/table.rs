@@ -188,8 +188,10 @@ pub(crate) fn force_steps(breaks: &[Break], train: &LoadTrain, ascending: bool, 
 /// One line's column of [`correction_table`]: at each row j (head at s = j `spacing`, m) the
 /// static value [`super::statics::train_deflection`] less [`force_steps`]. Where the forces
 /// ascend in offset, each force is taken over the rows where it is on the beam, its element
-/// walked forward rather than bisected ([`HermiteField::value_from`]); every row still sums
-/// its forces in list order from 0, then its patches, so each value is the same to the bit.
+/// walked forward rather than bisected ([`HermiteField::value_from`]), and each force's steps
+/// over the rows past each break; every row still sums its terms in the order of the plain
+/// formula from 0 (forces in list order, then patches; steps by force, then break), so each
+/// value is the same to the bit.
 fn correction_column(
     line: &HermiteField,
     breaks: &[Break],
@@ -244,23 +246,50 @@ fn correction_column(
             })
             .collect()
     };
-    let mut last: Option<(Vec<usize>, f64)> = None;
-    for (j, v) in w.iter_mut().enumerate() {
-        let s = head(j);
-        let steps = if jumps_only {
+    if jumps_only {
+        let mut last: Option<(Vec<usize>, f64)> = None;
+        for (j, v) in w.iter_mut().enumerate() {
+            let s = head(j);
             let now = past(s);
-            match &last {
+            let steps = match &last {
                 Some((before, sum)) if *before == now => *sum,
                 _ => {
                     let sum = force_steps(breaks, train, ascending, s);
                     last = Some((now, sum));
                     sum
                 }
+            };
+            *v -= steps;
+        }
+        return w;
+    }
+    // Otherwise each force and break in list order, over the rows from the first where the
+    // force is past the break (the test holds from there on: x grows with the row): every row
+    // gets the terms of `force_steps` in its order, from 0, so the same sum to the bit.
+    let mut steps = vec![0.0; rows];
+    for p in &train.forces {
+        for b in breaks {
+            let passed = |j: usize| {
+                let x = head(j) - p.offset;
+                (b.last && x > b.at) || (!b.last && x >= b.at)
+            };
+            let (mut lo, mut hi) = (0, rows);
+            while lo < hi {
+                let mid = lo + (hi - lo) / 2;
+                if passed(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
             }
-        } else {
-            force_steps(breaks, train, ascending, s)
-        };
-        *v -= steps;
+            for (j, sum) in steps.iter_mut().enumerate().skip(lo) {
+                let x = head(j) - p.offset;
+                *sum += p.force * (b.jump + b.kink * (x - b.at));
+            }
+        }
+    }
+    for (v, s) in w.iter_mut().zip(&steps) {
+        *v -= s;
     }
     w
 }
